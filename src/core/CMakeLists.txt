@@ -1,0 +1,12 @@
+add_library(laylearn_core
+  config_node.cpp
+  errors.cpp
+  format.cpp
+  parameter_space.cpp
+  rng.cpp
+  seed.cpp
+  task.cpp)
+target_include_directories(laylearn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(laylearn_core
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+  PRIVATE laylearn_warnings)

@@ -1,0 +1,174 @@
+#include "core/config_node.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace laylearn {
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& source) {
+  auto file = std::make_shared<const std::string>(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "", "valid YAML", "a syntax error: " + e.msg, e.mark.line);
+  }
+  if (!root.IsDefined() || root.IsNull()) throw InputError(source, "", "a YAML document", "nothing");
+  return ConfigNode(root, file, "");
+}
+
+ConfigNode ConfigNode::load_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "a readable file", "no such file or no permission");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "a readable file", "a read error");
+  return parse(text.str(), path);
+}
+
+ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+std::string ConfigNode::child_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+int ConfigNode::line() const {
+  if (!node_.IsDefined()) return -1;
+  return node_.Mark().line;
+}
+
+std::string ConfigNode::describe() const {
+  if (!node_.IsDefined()) return "nothing (the key is missing)";
+  switch (node_.Type()) {
+    case YAML::NodeType::Null: return "an empty value";
+    case YAML::NodeType::Scalar: return "'" + node_.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    default: return "an undefined value";
+  }
+}
+
+void ConfigNode::fail(const std::string& expected) const { fail(expected, describe()); }
+
+void ConfigNode::fail(const std::string& expected, const std::string& found) const {
+  throw InputError(*file_, path_, expected, found, line());
+}
+
+void ConfigNode::expect_map() const {
+  if (!node_.IsMap()) fail("a map of keys to values");
+}
+
+bool ConfigNode::has(std::string_view key) const {
+  return node_.IsMap() && node_[std::string(key)].IsDefined();
+}
+
+ConfigNode ConfigNode::at(std::string_view key) const {
+  expect_map();
+  YAML::Node child = node_[std::string(key)];
+  if (!child.IsDefined()) {
+    throw InputError(*file_, child_path(key), "a value", "nothing (the key is missing)", line());
+  }
+  return ConfigNode(child, file_, child_path(key));
+}
+
+std::optional<ConfigNode> ConfigNode::get(std::string_view key) const {
+  expect_map();
+  YAML::Node child = node_[std::string(key)];
+  if (!child.IsDefined()) return std::nullopt;
+  return ConfigNode(child, file_, child_path(key));
+}
+
+std::vector<ConfigNode> ConfigNode::items() const {
+  if (!node_.IsSequence()) fail("a list");
+  std::vector<ConfigNode> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    out.emplace_back(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  expect_map();
+  std::vector<std::string> out;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      ConfigNode(kv.first, file_, path_).fail("a plain key", "a key that is not a string");
+    }
+    out.push_back(kv.first.Scalar());
+  }
+  return out;
+}
+
+void ConfigNode::check_keys(const std::vector<std::string>& allowed) const {
+  expect_map();
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    bool known = false;
+    for (const auto& a : allowed) known = known || (a == key);
+    if (!known) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(*file_, child_path(key), "one of the keys {" + list + "}",
+                       "the unknown key '" + key + "'", kv.first.Mark().line);
+    }
+  }
+}
+
+double ConfigNode::as_double() const {
+  if (!node_.IsScalar()) fail("a number");
+  double v = 0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    fail("a number");
+  }
+  // yaml-cpp reads ".nan" and ".inf"; neither is a usable parameter value.
+  if (!std::isfinite(v)) fail("a finite number");
+  return v;
+}
+
+std::int64_t ConfigNode::as_int() const {
+  if (!node_.IsScalar()) fail("a whole number");
+  try {
+    return node_.as<std::int64_t>();
+  } catch (const YAML::Exception&) {
+    fail("a whole number");
+  }
+}
+
+std::string ConfigNode::as_string() const {
+  if (!node_.IsScalar()) fail("a string");
+  return node_.Scalar();
+}
+
+bool ConfigNode::as_bool() const {
+  if (!node_.IsScalar()) fail("true or false");
+  try {
+    return node_.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail("true or false");
+  }
+}
+
+double ConfigNode::get_double(std::string_view key, double fallback) const {
+  auto n = get(key);
+  return n ? n->as_double() : fallback;
+}
+std::int64_t ConfigNode::get_int(std::string_view key, std::int64_t fallback) const {
+  auto n = get(key);
+  return n ? n->as_int() : fallback;
+}
+std::string ConfigNode::get_string(std::string_view key, const std::string& fallback) const {
+  auto n = get(key);
+  return n ? n->as_string() : fallback;
+}
+bool ConfigNode::get_bool(std::string_view key, bool fallback) const {
+  auto n = get(key);
+  return n ? n->as_bool() : fallback;
+}
+
+}  // namespace laylearn

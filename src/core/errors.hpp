@@ -1,0 +1,32 @@
+// Errors the program reports to its user.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace laylearn {
+
+// Bad input (a config, policy, gait or checkpoint file, or a command-line value): the program
+// stops before doing any work, prints what() and exits with status 2. The message always names
+// the file, the key (and the line where known), what was expected and what was found.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string key, std::string expected, std::string found,
+             int line = -1);
+  // A message already formatted by the caller (for errors that have no key, such as a file that
+  // cannot be opened).
+  explicit InputError(const std::string& message);
+
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+  int line() const { return line_; }
+
+ private:
+  std::string file_, key_;
+  int line_ = -1;
+};
+
+// The exit status for bad input, used by every command.
+inline constexpr int kExitBadInput = 2;
+
+}  // namespace laylearn

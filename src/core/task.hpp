@@ -1,0 +1,55 @@
+// What the evaluator runs: a task makes robots ("workers"); a worker runs a policy's trials.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/parameter_space.hpp"
+#include "core/seed.hpp"
+
+namespace laylearn {
+
+// The outcome of one trial. `value` is the task's per-trial measurement (a traversal's speed in
+// mm/s, 1 or 0 for a capture); `robot_seconds` is simulated (or physical) robot time the trial
+// took; `detail` holds anything else worth logging (falls, near-wall start, ...).
+struct TrialOutcome {
+  double value = 0;
+  double robot_seconds = 0;
+  nlohmann::json detail = nlohmann::json::object();
+
+  nlohmann::json to_json() const;
+  static TrialOutcome from_json(const nlohmann::json& j);  // throws nlohmann::json::exception
+  bool operator==(const TrialOutcome&) const = default;
+};
+
+// Called as each trial finishes (trial index within the evaluation, its outcome).
+using TrialCallback = std::function<void(int trial, const TrialOutcome&)>;
+
+// One robot. A worker is owned by one thread at a time. evaluate() runs `trials` trials of one
+// policy in order on this robot and must be a pure function of (policy, trials, seed): it sets
+// its world up from `seed` first, whatever it ran before. Trial k draws from seed.child(k).
+class Worker {
+ public:
+  virtual ~Worker() = default;
+  virtual std::vector<TrialOutcome> evaluate(const Policy& policy, int trials, const Seed& seed,
+                                             const TrialCallback& on_trial) = 0;
+};
+
+// What one trial is, and how a policy's trials become its score (higher is better).
+class Task {
+ public:
+  virtual ~Task() = default;
+  virtual std::string name() const = 0;
+  virtual const ParameterSpace& space() const = 0;
+  virtual std::string score_unit() const = 0;  // "mm/s", "success rate", ...
+  virtual std::unique_ptr<Worker> make_worker() const = 0;
+  // The default is the mean of the trial values (mean speed, capture rate).
+  virtual double aggregate(std::span<const TrialOutcome> trials) const;
+};
+
+}  // namespace laylearn

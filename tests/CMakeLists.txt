@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# One test executable per room, each from the *_test.cpp files in tests/<room>/.
+# laylearn_add_tests(room libs...) is called by tests/<room>/CMakeLists.txt.
+function(laylearn_add_tests room)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  add_executable(${room}_tests ${sources})
+  target_link_libraries(${room}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock laylearn_warnings)
+  target_compile_definitions(${room}_tests PRIVATE
+    LAYLEARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LAYLEARN_BINARY="$<TARGET_FILE_DIR:laylearn>/laylearn")
+  gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(room core learn eval robot tasks layered report cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
+    add_subdirectory(${room})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+laylearn_add_tests(core laylearn_core)
