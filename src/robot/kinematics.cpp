@@ -1,0 +1,142 @@
+#include "robot/kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/format.hpp"
+
+namespace laylearn {
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+// Knee to foot-ball centre (Tekkotsu DH): front 65.434 mm at -4.4088 deg, rear 67.647 mm at
+// -11.537 deg from the downward vertical, the front foot behind and the hind foot ahead of the
+// knee.
+LegGeometry make(Leg leg) {
+  const double fs = is_front(leg) ? 1.0 : -1.0;
+  const double ss = is_left(leg) ? 1.0 : -1.0;
+  const double len = is_front(leg) ? 65.434 : 67.647;
+  const double ang = (is_front(leg) ? -4.4088 : -11.537) * kRad;
+  return {{fs * 65.0, ss * 62.5, 0.0},
+          {fs * 9.0, ss * 4.7, -69.5},
+          {fs * len * std::sin(ang), 0.0, -len * std::cos(ang)},
+          fs,
+          ss};
+}
+const std::array<LegGeometry, kNumLegs> kGeometry{make(Leg::LF), make(Leg::RF), make(Leg::LH),
+                                                  make(Leg::RH)};
+
+// Rotation about the body y axis, acting on (x, z): x' = x c + z s, z' = -x s + z c. A rotator
+// or knee angle q turns the leg by phi = -fore_sign * q about y.
+void rot_y(double phi, double& x, double& z) {
+  const double c = std::cos(phi), s = std::sin(phi);
+  const double nx = x * c + z * s, nz = -x * s + z * c;
+  x = nx;
+  z = nz;
+}
+// Rotation about the body x axis, acting on (y, z); an elevator angle q turns by side_sign * q.
+void rot_x(double psi, double& y, double& z) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  const double ny = y * c - z * s, nz = y * s + z * c;
+  y = ny;
+  z = nz;
+}
+
+// Knee-to-foot chain below J2 for knee angle q (deg), in the frame turned by rotator+elevator.
+Vec3mm below_j2(const LegGeometry& g, double knee_deg) {
+  Vec3mm f = g.foot;
+  rot_y(-g.fore_sign * knee_deg * kRad, f.x, f.z);
+  return {g.knee.x + f.x, g.knee.y + f.y, g.knee.z + f.z};
+}
+
+double wrap_deg(double d) {
+  d = std::remainder(d, 360.0);
+  return d <= -180.0 ? d + 360.0 : d;
+}
+
+// Clamps an acos argument that is out of [-1, 1] only by rounding.
+bool safe_acos(double c, double& out) {
+  constexpr double kTol = 1e-9;
+  if (c > 1.0 + kTol || c < -1.0 - kTol) return false;
+  out = std::acos(std::clamp(c, -1.0, 1.0));
+  return true;
+}
+
+}  // namespace
+
+const LegGeometry& leg_geometry(Leg leg) { return kGeometry[index(leg)]; }
+
+Vec3mm leg_fk(Leg leg, const LegAngles& a) {
+  const LegGeometry& g = leg_geometry(leg);
+  Vec3mm v = below_j2(g, a.knee_deg);
+  rot_x(g.side_sign * a.elevator_deg * kRad, v.y, v.z);
+  rot_y(-g.fore_sign * a.rotator_deg * kRad, v.x, v.z);
+  return {g.j1.x + v.x, g.j1.y + v.y, g.j1.z + v.z};
+}
+
+IkResult leg_ik(Leg leg, const Vec3mm& foot_mm) {
+  const LegGeometry& g = leg_geometry(leg);
+  const std::string where = std::string(leg_name(leg)) + " foot target (" + fmt_num(foot_mm.x) +
+                            ", " + fmt_num(foot_mm.y) + ", " + fmt_num(foot_mm.z) + ") mm: ";
+  if (!std::isfinite(foot_mm.x) || !std::isfinite(foot_mm.y) || !std::isfinite(foot_mm.z))
+    return {IkStatus::too_far, {}, where + "not a finite position"};
+  const double qx = foot_mm.x - g.j1.x, qy = foot_mm.y - g.j1.y, qz = foot_mm.z - g.j1.z;
+  const double dist2 = qx * qx + qy * qy + qz * qz;
+
+  // Knee: |J2 -> foot| depends on the knee alone: |k|^2 + |f|^2 + 2 (A cos phi + B sin phi).
+  const Vec3mm& k = g.knee;
+  const Vec3mm& f = g.foot;
+  const double A = k.x * f.x + k.z * f.z, B = k.x * f.z - k.z * f.x;
+  const double R = std::hypot(A, B), delta = std::atan2(B, A);
+  const double kk = k.x * k.x + k.y * k.y + k.z * k.z, ff = f.x * f.x + f.z * f.z;
+  const double reach_max = std::sqrt(kk + ff + 2 * R), reach_min = std::sqrt(kk + ff - 2 * R);
+  const double c = (dist2 - kk - ff) / (2 * R);
+  double spread = 0;
+  if (!safe_acos(c, spread)) {
+    const double d = std::sqrt(dist2);
+    return c > 0 ? IkResult{IkStatus::too_far, {}, where + fmt_num(d) + " mm from J2, the leg reaches at most " + fmt_num(reach_max) + " mm"}
+                 : IkResult{IkStatus::too_close, {}, where + fmt_num(d) + " mm from J2, the leg cannot fold closer than " + fmt_num(reach_min) + " mm"};
+  }
+  // phi = -fore_sign * knee; the straight leg is phi = delta; "normal" bend is knee above it.
+  struct Candidate {
+    LegAngles a;
+    double rank;
+  };
+  std::vector<Candidate> ok;
+  bool lateral_failed = true;
+  for (double sign_k : {1.0, -1.0}) {
+    const double phi = delta - g.fore_sign * sign_k * spread;
+    const double knee = wrap_deg(-g.fore_sign * phi / kRad);
+    const Vec3mm cvec = below_j2(g, knee);
+    // Elevator: q_y = c_y cos psi - c_z sin psi = rho cos(psi + gamma).
+    const double rho = std::hypot(cvec.y, cvec.z), gamma = std::atan2(cvec.z, cvec.y);
+    double lat = 0;
+    if (!safe_acos(qy / rho, lat)) continue;
+    lateral_failed = false;
+    for (double sign_e : {1.0, -1.0}) {
+      const double psi = -gamma + sign_e * lat;
+      const double elev = wrap_deg(g.side_sign * psi / kRad);
+      double ux = cvec.x, uy = cvec.y, uz = cvec.z;
+      rot_x(psi, uy, uz);
+      // Rotator: the angle in the x-z plane between u and q, phi1 = -fore_sign * rotator.
+      const double phi1 = std::atan2(qx, qz) - std::atan2(ux, uz);
+      const double rot = wrap_deg(-g.fore_sign * phi1 / kRad);
+      const LegAngles a{rot, elev, knee};
+      if (within_limits(leg_joint(leg, 0), rot, 1e-7) && within_limits(leg_joint(leg, 1), elev, 1e-7) &&
+          within_limits(leg_joint(leg, 2), knee, 1e-7))
+        ok.push_back({a, (sign_k > 0 ? 0.0 : 1000.0) + std::abs(elev)});
+    }
+  }
+  if (lateral_failed)
+    return {IkStatus::out_of_lateral_reach, {}, where + "lies too far to the side for this knee angle"};
+  if (ok.empty())
+    return {IkStatus::joint_limits, {}, where + "every solution breaks a joint limit"};
+  const auto best = std::min_element(ok.begin(), ok.end(),
+                                     [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
+  return {IkStatus::ok, best->a, ""};
+}
+
+}  // namespace laylearn
