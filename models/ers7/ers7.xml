@@ -15,14 +15,14 @@
       <position ctrllimited="true" forcelimited="true"/>
       <site group="3" rgba="1 0 0 1" size="0.003"/>
       <default class="ers7_leg">
-        <joint damping="0.25" armature="0.001"/>
+        <joint damping="0.15" armature="0.0005"/>
         <position kp="20" forcerange="-1.6 1.6"/>
         <default class="ers7_foot">
           <geom type="sphere" size="0.013" friction="1.0 0.01 0.0002" rgba="0.2 0.2 0.2 1"/>
         </default>
       </default>
       <default class="ers7_head">
-        <joint damping="0.1" armature="0.0005"/>
+        <joint damping="0.06" armature="0.0002"/>
         <position kp="4" forcerange="-0.5 0.5"/>
       </default>
       <default class="ers7_visual">
@@ -111,11 +111,11 @@
 
       <!-- Head chain: tilt1 (neck_tilt) -> pan -> tilt2 (head_nod); mouth hinge in the head. -->
       <body name="neck" pos="0.0675 0 0.0195" childclass="ers7_head">
-        <joint name="neck_tilt" axis="0 -1 0" range="-75 0"/>
+        <joint name="neck_tilt" axis="0 -1 0" range="-75 0" damping="0.1" armature="0.0005"/>
         <inertial pos="0 0 0.04" mass="0.015" diaginertia="8.5e-6 8.5e-6 1.1e-6"/>
         <geom name="neck" type="capsule" size="0.012" fromto="0 0 0 0 0 0.07"/>
         <body name="head_pan" pos="0 0 0.08">
-          <joint name="neck_pan" axis="0 0 1" range="-88 88"/>
+          <joint name="neck_pan" axis="0 0 1" range="-88 88" damping="0.035"/>
           <inertial pos="0 0 0" mass="0.01" diaginertia="9e-7 9e-7 1.1e-6"/>
           <body name="head" pos="0 0 0">
             <joint name="head_nod" axis="0 -1 0" range="-15 45"/>
@@ -163,7 +163,7 @@
     <position name="RH_elevator" joint="RH_elevator" class="ers7_leg" ctrlrange="-0.174533 1.53589"/>
     <position name="RH_knee" joint="RH_knee" class="ers7_leg" ctrlrange="-0.436332 2.12930"/>
     <!-- The tilt is soft and force-limited so that it stalls on a ball under the chin. -->
-    <position name="neck_tilt" joint="neck_tilt" class="ers7_head" kp="5" forcerange="-0.6 0.6" ctrlrange="-1.30900 0"/>
+    <position name="neck_tilt" joint="neck_tilt" class="ers7_head" kp="5" forcerange="-0.4 0.4" ctrlrange="-1.30900 0"/>
     <position name="neck_pan" joint="neck_pan" class="ers7_head" kp="3" ctrlrange="-1.53589 1.53589"/>
     <position name="head_nod" joint="head_nod" class="ers7_head" kp="4" ctrlrange="-0.261799 0.785398"/>
     <position name="mouth" joint="mouth" class="ers7_head" kp="2" forcerange="-0.4 0.4" ctrlrange="-0.959931 -0.0523599"/>
