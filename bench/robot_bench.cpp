@@ -1,7 +1,8 @@
 // Simulation speed of one ERS-7 on one core: bare mj_step on the model versus Robot::step_frame
 // (servo layer included), standing and trotting. items_per_second = physics steps per second;
 // realtime = simulated seconds per wall-clock second. Run:
-//   build/release/bench/robot_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/release/bench/robot_bench --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>

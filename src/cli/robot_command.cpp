@@ -31,18 +31,27 @@ JointAngles parse_angles(const std::string& text, const std::string& source) {
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(source, "", "a JSON object {joint: degrees}", std::string("malformed JSON (") + e.what() + ")");
+    throw InputError(source, "", "a JSON object {joint: degrees}",
+                     std::string("malformed JSON (") + e.what() + ")");
   }
-  if (!j.is_object()) throw InputError(source, "", "a JSON object {joint: degrees}", std::string("a JSON ") + j.type_name());
+  if (!j.is_object())
+    throw InputError(source, "", "a JSON object {joint: degrees}",
+                     std::string("a JSON ") + j.type_name());
   JointAngles a;
   for (const auto& [name, value] : j.items()) {
     const auto id = joint_by_name(name);
-    if (!id) throw InputError(source, name, "one of the joints " + all_joint_names(), "an unknown joint");
-    if (!value.is_number()) throw InputError(source, name, "an angle in degrees", std::string("a JSON ") + value.type_name());
+    if (!id)
+      throw InputError(source, name, "one of the joints " + all_joint_names(), "an unknown joint");
+    if (!value.is_number())
+      throw InputError(source, name, "an angle in degrees",
+                       std::string("a JSON ") + value.type_name());
     const double deg = value.get<double>();
     const JointInfo& info = joint_info(*id);
     if (!std::isfinite(deg) || !within_limits(*id, deg))
-      throw InputError(source, name, "an angle in [" + fmt_num(info.lower_deg) + ", " + fmt_num(info.upper_deg) + "] deg", fmt_num(deg));
+      throw InputError(
+          source, name,
+          "an angle in [" + fmt_num(info.lower_deg) + ", " + fmt_num(info.upper_deg) + "] deg",
+          fmt_num(deg));
     a[*id] = deg;
   }
   return a;
@@ -59,23 +68,27 @@ void info(const std::string& scene, bool json) {
   out["joints"] = nlohmann::json::array();
   for (std::size_t i = 0; i < kNumJoints; ++i) {
     const JointInfo& ji = joint_info(joint_at(i));
-    out["joints"].push_back({{"name", std::string(ji.name)}, {"lower_deg", ji.lower_deg}, {"upper_deg", ji.upper_deg}});
+    out["joints"].push_back(
+        {{"name", std::string(ji.name)}, {"lower_deg", ji.lower_deg}, {"upper_deg", ji.upper_deg}});
   }
   out["total_mass_kg"] = std::round(model->total_mass_kg() * 1e9) / 1e9;
   if (json) {
     std::cout << out.dump() << "\n";
     return;
   }
-  std::cout << "ERS-7 model " << scene << "\ntotal mass " << fmt_num(out["total_mass_kg"]) << " kg\n";
+  std::cout << "ERS-7 model " << scene << "\ntotal mass " << fmt_num(out["total_mass_kg"])
+            << " kg\n";
   for (std::size_t i = 0; i < kNumJoints; ++i) {
     const JointInfo& ji = joint_info(joint_at(i));
-    std::cout << "  " << ji.name << std::string(14 - ji.name.size(), ' ') << fmt_num(ji.lower_deg) << " .. "
-              << fmt_num(ji.upper_deg) << " deg, max " << fmt_num(std::round(ji.max_speed_deg_s)) << " deg/s\n";
+    std::cout << "  " << ji.name << std::string(14 - ji.name.size(), ' ') << fmt_num(ji.lower_deg)
+              << " .. " << fmt_num(ji.upper_deg) << " deg, max "
+              << fmt_num(std::round(ji.max_speed_deg_s)) << " deg/s\n";
   }
 }
 
 void fk(const std::string& scene, bool json) {
-  const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+  const std::string text{std::istreambuf_iterator<char>(std::cin),
+                         std::istreambuf_iterator<char>()};
   const JointAngles a = parse_angles(text, "<stdin>");
   MujocoFk kin(RobotModel::load(scene));
   const BodyFrameFk r = kin.compute(a);
@@ -86,7 +99,8 @@ void fk(const std::string& scene, bool json) {
     std::cout << out.dump() << "\n";
     return;
   }
-  for (Leg leg : kLegs) std::cout << leg_name(leg) << " foot " << vec(r.feet_mm[index(leg)]).dump() << " mm\n";
+  for (Leg leg : kLegs)
+    std::cout << leg_name(leg) << " foot " << vec(r.feet_mm[index(leg)]).dump() << " mm\n";
   std::cout << "camera " << vec(r.camera_mm).dump() << " mm (body frame)\n";
 }
 
@@ -130,13 +144,15 @@ void add_robot_commands(CLI::App& app) {
   auto scene = std::make_shared<std::string>(default_scene_path());
   auto json = std::make_shared<bool>(false);
   const auto common = [&](CLI::App* c) {
-    c->add_option("--scene", *scene, "MJCF scene including models/ers7/ers7.xml")->capture_default_str();
+    c->add_option("--scene", *scene, "MJCF scene including models/ers7/ers7.xml")
+        ->capture_default_str();
     c->add_flag("--json", *json, "Print JSON");
   };
   auto* i = robot->add_subcommand("info", "Joints, their limits (deg) and the total mass");
   common(i);
   i->callback([scene, json] { info(*scene, *json); });
-  auto* f = robot->add_subcommand("fk", "Feet and camera in the body frame (mm) for {joint: deg} on stdin");
+  auto* f = robot->add_subcommand(
+      "fk", "Feet and camera in the body frame (mm) for {joint: deg} on stdin");
   common(f);
   f->callback([scene, json] { fk(*scene, *json); });
   auto* s = robot->add_subcommand("stand", "Stand still for a while; report falls and height");
@@ -144,7 +160,8 @@ void add_robot_commands(CLI::App& app) {
   auto seconds = std::make_shared<double>(10.0);
   auto seed = std::make_shared<std::uint64_t>(0);
   s->add_option("--seconds", *seconds, "Simulated seconds")->capture_default_str();
-  s->add_option("--seed", *seed, "Seed of the small perturbation of the start")->capture_default_str();
+  s->add_option("--seed", *seed, "Seed of the small perturbation of the start")
+      ->capture_default_str();
   s->callback([scene, json, seconds, seed] { stand(*scene, *seconds, *seed, *json); });
 }
 

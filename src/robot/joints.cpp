@@ -13,10 +13,18 @@ constexpr double kJ1 = 4.9 * kDegPerRad, kJ2 = 5.3 * kDegPerRad, kKnee = 5.3 * k
 // back. In ours (+ = away from the body: forward for front legs, backward for hind legs) that is
 // -115..130 for the front legs and -130..115 for the hind legs.
 constexpr std::array<JointInfo, kNumJoints> kJoints{{
-    {"LF_rotator", -115, 130, kJ1},  {"LF_elevator", -10, 88, kJ2}, {"LF_knee", -25, 122, kKnee},
-    {"RF_rotator", -115, 130, kJ1},  {"RF_elevator", -10, 88, kJ2}, {"RF_knee", -25, 122, kKnee},
-    {"LH_rotator", -130, 115, kJ1},  {"LH_elevator", -10, 88, kJ2}, {"LH_knee", -25, 122, kKnee},
-    {"RH_rotator", -130, 115, kJ1},  {"RH_elevator", -10, 88, kJ2}, {"RH_knee", -25, 122, kKnee},
+    {"LF_rotator", -115, 130, kJ1},
+    {"LF_elevator", -10, 88, kJ2},
+    {"LF_knee", -25, 122, kKnee},
+    {"RF_rotator", -115, 130, kJ1},
+    {"RF_elevator", -10, 88, kJ2},
+    {"RF_knee", -25, 122, kKnee},
+    {"LH_rotator", -130, 115, kJ1},
+    {"LH_elevator", -10, 88, kJ2},
+    {"LH_knee", -25, 122, kKnee},
+    {"RH_rotator", -130, 115, kJ1},
+    {"RH_elevator", -10, 88, kJ2},
+    {"RH_knee", -25, 122, kKnee},
     {"neck_tilt", -75, 0, 3.2 * kDegPerRad},
     {"neck_pan", -88, 88, 10.0 * kDegPerRad},
     {"head_nod", -15, 45, 5.8 * kDegPerRad},

@@ -13,11 +13,22 @@ inline constexpr std::size_t kNumLegs = 4;
 
 // The order is the MJCF's and every JointAngles array's.
 enum class JointId : int {
-  LF_rotator, LF_elevator, LF_knee,
-  RF_rotator, RF_elevator, RF_knee,
-  LH_rotator, LH_elevator, LH_knee,
-  RH_rotator, RH_elevator, RH_knee,
-  neck_tilt, neck_pan, head_nod, mouth,
+  LF_rotator,
+  LF_elevator,
+  LF_knee,
+  RF_rotator,
+  RF_elevator,
+  RF_knee,
+  LH_rotator,
+  LH_elevator,
+  LH_knee,
+  RH_rotator,
+  RH_elevator,
+  RH_knee,
+  neck_tilt,
+  neck_pan,
+  head_nod,
+  mouth,
 };
 
 enum class Leg : int { LF, RF, LH, RH };
@@ -41,7 +52,9 @@ constexpr std::size_t index(Leg leg) { return static_cast<std::size_t>(leg); }
 constexpr bool is_front(Leg leg) { return leg == Leg::LF || leg == Leg::RF; }
 constexpr bool is_left(Leg leg) { return leg == Leg::LF || leg == Leg::LH; }
 // k = 0 rotator, 1 elevator, 2 knee
-constexpr JointId leg_joint(Leg leg, int k) { return joint_at(3 * index(leg) + static_cast<std::size_t>(k)); }
+constexpr JointId leg_joint(Leg leg, int k) {
+  return joint_at(3 * index(leg) + static_cast<std::size_t>(k));
+}
 
 // Angles of all 16 joints in degrees, indexed by JointId.
 struct JointAngles {

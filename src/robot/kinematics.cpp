@@ -97,8 +97,14 @@ IkResult leg_ik(Leg leg, const Vec3mm& foot_mm) {
   double spread = 0;
   if (!safe_acos(c, spread)) {
     const double d = std::sqrt(dist2);
-    return c > 0 ? IkResult{IkStatus::too_far, {}, where + fmt_num(d) + " mm from J2, the leg reaches at most " + fmt_num(reach_max) + " mm"}
-                 : IkResult{IkStatus::too_close, {}, where + fmt_num(d) + " mm from J2, the leg cannot fold closer than " + fmt_num(reach_min) + " mm"};
+    return c > 0 ? IkResult{IkStatus::too_far,
+                            {},
+                            where + fmt_num(d) + " mm from J2, the leg reaches at most " +
+                                fmt_num(reach_max) + " mm"}
+                 : IkResult{IkStatus::too_close,
+                            {},
+                            where + fmt_num(d) + " mm from J2, the leg cannot fold closer than " +
+                                fmt_num(reach_min) + " mm"};
   }
   // phi = -fore_sign * knee; the straight leg is phi = delta; "normal" bend is knee above it.
   struct Candidate {
@@ -125,17 +131,19 @@ IkResult leg_ik(Leg leg, const Vec3mm& foot_mm) {
       const double phi1 = std::atan2(qx, qz) - std::atan2(ux, uz);
       const double rot = wrap_deg(-g.fore_sign * phi1 / kRad);
       const LegAngles a{rot, elev, knee};
-      if (within_limits(leg_joint(leg, 0), rot, 1e-7) && within_limits(leg_joint(leg, 1), elev, 1e-7) &&
+      if (within_limits(leg_joint(leg, 0), rot, 1e-7) &&
+          within_limits(leg_joint(leg, 1), elev, 1e-7) &&
           within_limits(leg_joint(leg, 2), knee, 1e-7))
         ok.push_back({a, (sign_k > 0 ? 0.0 : 1000.0) + std::abs(elev)});
     }
   }
   if (lateral_failed)
-    return {IkStatus::out_of_lateral_reach, {}, where + "lies too far to the side for this knee angle"};
+    return {
+        IkStatus::out_of_lateral_reach, {}, where + "lies too far to the side for this knee angle"};
   if (ok.empty())
     return {IkStatus::joint_limits, {}, where + "every solution breaks a joint limit"};
-  const auto best = std::min_element(ok.begin(), ok.end(),
-                                     [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
+  const auto best = std::min_element(
+      ok.begin(), ok.end(), [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
   return {IkStatus::ok, best->a, ""};
 }
 

@@ -19,11 +19,11 @@ struct LegAngles {
 
 // The fixed geometry of one leg in the body frame.
 struct LegGeometry {
-  Vec3mm j1;           // J1 and J2 axes meet here: (+-65, +-62.5, 0)
-  Vec3mm knee;         // knee from J2 at zero: (+-9, +-4.7, -69.5)
-  Vec3mm foot;         // foot-ball centre from the knee at zero (Tekkotsu DH)
-  double fore_sign;    // +1 front, -1 hind: + rotator / + knee move the foot by fore_sign * x
-  double side_sign;    // +1 left, -1 right: + elevator moves the foot by side_sign * y
+  Vec3mm j1;         // J1 and J2 axes meet here: (+-65, +-62.5, 0)
+  Vec3mm knee;       // knee from J2 at zero: (+-9, +-4.7, -69.5)
+  Vec3mm foot;       // foot-ball centre from the knee at zero (Tekkotsu DH)
+  double fore_sign;  // +1 front, -1 hind: + rotator / + knee move the foot by fore_sign * x
+  double side_sign;  // +1 left, -1 right: + elevator moves the foot by side_sign * y
 };
 const LegGeometry& leg_geometry(Leg leg);
 inline constexpr double kFootRadiusMm = 13.0;

@@ -14,7 +14,8 @@ namespace {
 int need(const mjModel* m, mjtObj type, const std::string& name, const std::string& path,
          const char* what) {
   const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw InputError(path, name, std::string("an ERS-7 ") + what + " named '" + name + "'", "none");
+  if (id < 0)
+    throw InputError(path, name, std::string("an ERS-7 ") + what + " named '" + name + "'", "none");
   return id;
 }
 

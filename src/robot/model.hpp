@@ -43,7 +43,7 @@ class RobotModel {
   int camera_id() const { return camera_; }
   // True for geoms on the robot (the torso's subtree).
   bool is_robot_geom(int geom) const;
-  double total_mass_kg() const;        // the robot's bodies only
+  double total_mass_kg() const;                     // the robot's bodies only
   int frame_substeps() const { return substeps_; }  // physics steps per 8 ms servo frame
 
   static constexpr double kFrameSeconds = 0.008;

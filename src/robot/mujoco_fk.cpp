@@ -28,7 +28,8 @@ BodyFrameFk MujocoFk::compute(const JointAngles& angles) {
   const int torso = model_->torso_body();
   BodyFrameFk out;
   for (Leg leg : kLegs)
-    out.feet_mm[index(leg)] = world_to_body_mm(m, d_, torso, d_->geom_xpos + 3 * model_->foot_geom(leg));
+    out.feet_mm[index(leg)] =
+        world_to_body_mm(m, d_, torso, d_->geom_xpos + 3 * model_->foot_geom(leg));
   const int site = model_->camera_site();
   out.camera_mm = world_to_body_mm(m, d_, torso, d_->site_xpos + 3 * site);
   const mjtNum* sm = d_->site_xmat + 9 * site;  // column 0 is the site's x axis in the world

@@ -12,9 +12,7 @@ namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
 
-void quat_mul(const double a[4], const double b[4], double out[4]) {
-  mju_mulQuat(out, a, b);
-}
+void quat_mul(const double a[4], const double b[4], double out[4]) { mju_mulQuat(out, a, b); }
 
 }  // namespace
 
@@ -52,12 +50,17 @@ void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngle
   // Tilt the torso so that front and hind, left and right feet are level with each other.
   std::array<Vec3mm, kNumLegs> f;
   for (Leg leg : kLegs)
-    f[index(leg)] = leg_fk(leg, {pose[leg_joint(leg, 0)], pose[leg_joint(leg, 1)], pose[leg_joint(leg, 2)]});
-  const auto avg = [&](Leg a, Leg b, double Vec3mm::*c) { return 0.5 * (f[index(a)].*c + f[index(b)].*c); };
-  const double pitch = std::atan2(avg(Leg::LF, Leg::RF, &Vec3mm::z) - avg(Leg::LH, Leg::RH, &Vec3mm::z),
-                                  avg(Leg::LF, Leg::RF, &Vec3mm::x) - avg(Leg::LH, Leg::RH, &Vec3mm::x));
-  const double roll = -std::atan2(avg(Leg::LF, Leg::LH, &Vec3mm::z) - avg(Leg::RF, Leg::RH, &Vec3mm::z),
-                                  avg(Leg::LF, Leg::LH, &Vec3mm::y) - avg(Leg::RF, Leg::RH, &Vec3mm::y));
+    f[index(leg)] =
+        leg_fk(leg, {pose[leg_joint(leg, 0)], pose[leg_joint(leg, 1)], pose[leg_joint(leg, 2)]});
+  const auto avg = [&](Leg a, Leg b, double Vec3mm::*c) {
+    return 0.5 * (f[index(a)].*c + f[index(b)].*c);
+  };
+  const double pitch =
+      std::atan2(avg(Leg::LF, Leg::RF, &Vec3mm::z) - avg(Leg::LH, Leg::RH, &Vec3mm::z),
+                 avg(Leg::LF, Leg::RF, &Vec3mm::x) - avg(Leg::LH, Leg::RH, &Vec3mm::x));
+  const double roll =
+      -std::atan2(avg(Leg::LF, Leg::LH, &Vec3mm::z) - avg(Leg::RF, Leg::RH, &Vec3mm::z),
+                  avg(Leg::LF, Leg::LH, &Vec3mm::y) - avg(Leg::RF, Leg::RH, &Vec3mm::y));
   double qyaw[4], qpitch[4], qroll[4], tmp[4], q[4];
   const double z_axis[3] = {0, 0, 1}, y_axis[3] = {0, 1, 0}, x_axis[3] = {1, 0, 0};
   mju_axisAngle2Quat(qyaw, z_axis, heading_deg * kRad);
@@ -74,12 +77,14 @@ void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngle
   // Lower it until the lowest foot ball just touches the floor.
   double lowest = std::numeric_limits<double>::infinity();
   for (Leg leg : kLegs)
-    lowest = std::min(lowest, d_->geom_xpos[3 * model_->foot_geom(leg) + 2] - m->geom_size[3 * model_->foot_geom(leg)]);
+    lowest = std::min(lowest, d_->geom_xpos[3 * model_->foot_geom(leg) + 2] -
+                                  m->geom_size[3 * model_->foot_geom(leg)]);
   root[2] = -lowest;
   mj_forward(m, d_);
 
   apply_commands();
-  const auto settle_frames = static_cast<int>(std::lround(options_.settle_s / RobotModel::kFrameSeconds));
+  const auto settle_frames =
+      static_cast<int>(std::lround(options_.settle_s / RobotModel::kFrameSeconds));
   for (int i = 0; i < settle_frames; ++i) step_frame();
   d_->time = 0;
   frames_ = 0;
@@ -95,7 +100,8 @@ void Robot::set_leg_targets_deg(Leg leg, const LegAngles& a) {
 
 void Robot::apply_commands() {
   const JointAngles& c = servos_.commands();
-  for (std::size_t i = 0; i < kNumJoints; ++i) d_->ctrl[model_->actuator_id(joint_at(i))] = c.deg[i] * kRad;
+  for (std::size_t i = 0; i < kNumJoints; ++i)
+    d_->ctrl[model_->actuator_id(joint_at(i))] = c.deg[i] * kRad;
 }
 
 void Robot::step_frame() {
@@ -140,7 +146,8 @@ TorsoVelocity Robot::torso_velocity() const {
 
 JointAngles Robot::joint_positions_deg() const {
   JointAngles a;
-  for (std::size_t i = 0; i < kNumJoints; ++i) a.deg[i] = d_->qpos[model_->qpos_adr(joint_at(i))] / kRad;
+  for (std::size_t i = 0; i < kNumJoints; ++i)
+    a.deg[i] = d_->qpos[model_->qpos_adr(joint_at(i))] / kRad;
   return a;
 }
 

@@ -18,7 +18,8 @@ double clamp_to_limits(JointId j, double deg) {
 ServoBank::ServoBank(const JointAngles& pose) { reset(pose); }
 
 void ServoBank::reset(const JointAngles& pose) {
-  for (std::size_t i = 0; i < kNumJoints; ++i) target_.deg[i] = clamp_to_limits(joint_at(i), pose.deg[i]);
+  for (std::size_t i = 0; i < kNumJoints; ++i)
+    target_.deg[i] = clamp_to_limits(joint_at(i), pose.deg[i]);
   command_ = target_;
 }
 

@@ -10,8 +10,7 @@ namespace laylearn {
 namespace {
 
 std::shared_ptr<const RobotModel> ball_scene() {
-  static const auto m =
-      RobotModel::load(models_dir() + "/ers7/ers7_flat_ball.xml");
+  static const auto m = RobotModel::load(models_dir() + "/ers7/ers7_flat_ball.xml");
   return m;
 }
 
@@ -59,8 +58,10 @@ TrapRun lower_head(bool with_ball) {
     robot.step_frame();
   }
   const int ball = mj_name2id(m, mjOBJ_BODY, "ball");
-  return {robot.head_tilt_deg(), (robot.head_tilt_deg() - prev) / RobotModel::kFrameSeconds,
-          robot.chin_contact(), robot.fallen(),
+  return {robot.head_tilt_deg(),
+          (robot.head_tilt_deg() - prev) / RobotModel::kFrameSeconds,
+          robot.chin_contact(),
+          robot.fallen(),
           world_to_body_mm(m, d, robot.robot_model().torso_body(), d->xpos + 3 * ball),
           robot.warnings()};
 }

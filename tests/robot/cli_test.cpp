@@ -1,7 +1,7 @@
 // The `laylearn robot` commands, run as a user would (LAYLEARN_BINARY).
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstdio>
@@ -16,7 +16,8 @@ struct CliRun {
 
 // Runs `stdin_text | laylearn args` through the shell; stderr is kept apart from the JSON.
 CliRun run(const std::string& args, const std::string& stdin_text = "") {
-  const std::string cmd = "printf '%s' '" + stdin_text + "' | " LAYLEARN_BINARY " " + args + " 2>/dev/null";
+  const std::string cmd =
+      "printf '%s' '" + stdin_text + "' | " LAYLEARN_BINARY " " + args + " 2>/dev/null";
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return {-1, ""};
   std::string out;

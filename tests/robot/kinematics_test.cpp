@@ -95,7 +95,8 @@ TEST(JointSigns, LegsMoveTheWayTheTekkotsuConventionSays) {
     EXPECT_GT(knee.z, z0.z) << n << ": + knee bends the leg (the paw rises)";
   }
   EXPECT_GT(fk.compute(pose({{JointId::neck_tilt, -20}})).camera_axis.z, -1.0);
-  EXPECT_LT(fk.compute(pose({{JointId::neck_tilt, -20}})).camera_axis.z, -0.3) << "- tilt looks down";
+  EXPECT_LT(fk.compute(pose({{JointId::neck_tilt, -20}})).camera_axis.z, -0.3)
+      << "- tilt looks down";
   EXPECT_GT(fk.compute(pose({{JointId::head_nod, 20}})).camera_axis.z, 0.3) << "+ nod looks up";
   EXPECT_GT(fk.compute(pose({{JointId::neck_pan, 20}})).camera_axis.y, 0.3) << "+ pan looks left";
 }
@@ -136,8 +137,11 @@ TEST(LegKinematics, IkThenMujocoFkReturnsTheTargetWithinATenthOfAMillimetre) {
       const IkResult r = leg_ik(leg, target);
       ASSERT_TRUE(r.ok()) << r.message;
       for (int k = 0; k < 3; ++k) {
-        const double v = k == 0 ? r.angles.rotator_deg : k == 1 ? r.angles.elevator_deg : r.angles.knee_deg;
-        EXPECT_TRUE(within_limits(leg_joint(leg, k), v, 1e-6)) << joint_name(leg_joint(leg, k)) << " " << v;
+        const double v = k == 0   ? r.angles.rotator_deg
+                         : k == 1 ? r.angles.elevator_deg
+                                  : r.angles.knee_deg;
+        EXPECT_TRUE(within_limits(leg_joint(leg, k), v, 1e-6))
+            << joint_name(leg_joint(leg, k)) << " " << v;
       }
       JointAngles a = zero_pose();
       a[leg_joint(leg, 0)] = r.angles.rotator_deg;

@@ -69,7 +69,8 @@ TEST(RobotModel, MissingOrBrokenScenesAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("MuJoCo could not load"), std::string::npos) << e.what();
   }
   const auto no_robot = dir / "no_robot.xml";
-  std::ofstream(no_robot) << "<mujoco><worldbody><geom type='plane' size='1 1 1'/></worldbody></mujoco>";
+  std::ofstream(no_robot)
+      << "<mujoco><worldbody><geom type='plane' size='1 1 1'/></worldbody></mujoco>";
   try {
     RobotModel::load(no_robot.string());
     FAIL() << "a scene without the robot loaded";

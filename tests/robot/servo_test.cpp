@@ -60,7 +60,8 @@ TEST(Servos, SimulatedJointsFollowWithinTheSpeedLimits) {
     robot.step_frame();
     const JointAngles now = robot.joint_positions_deg();
     for (JointId j : moved)
-      EXPECT_LT(std::abs(now[j] - robot.servos().commands()[j]), 12.0) << joint_name(j) << " lags at frame " << f;
+      EXPECT_LT(std::abs(now[j] - robot.servos().commands()[j]), 12.0)
+          << joint_name(j) << " lags at frame " << f;
     if (f % 10 == 0) {
       for (JointId j : moved) {
         const double speed = std::abs(now[j] - window_start[j]) / (10 * RobotModel::kFrameSeconds);

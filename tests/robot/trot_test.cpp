@@ -27,7 +27,8 @@ TrotResult trot(double stride_mm, double seconds) {
       const bool pair_a = leg == Leg::LF || leg == Leg::RH;
       const double phase = std::fmod(t / kPeriod + (pair_a ? 0.0 : 0.5), 1.0);
       const LegGeometry& g = leg_geometry(leg);
-      Vec3mm p{g.j1.x + (is_front(leg) ? 10.0 : -5.0), g.side_sign * 72.0, is_front(leg) ? -105.0 : -112.0};
+      Vec3mm p{g.j1.x + (is_front(leg) ? 10.0 : -5.0), g.side_sign * 72.0,
+               is_front(leg) ? -105.0 : -112.0};
       if (phase < 0.5) {
         p.x += stride_mm / 2 - stride_mm * phase / 0.5;  // stance: the foot sweeps back
       } else {
@@ -53,7 +54,8 @@ TrotResult trot(double stride_mm, double seconds) {
     robot.step_frame();
     const JointAngles q = robot.joint_positions_deg();
     for (std::size_t i = 0; i < 12; ++i)
-      out.max_lag_deg = std::max(out.max_lag_deg, std::abs(q.deg[i] - robot.servos().commands().deg[i]));
+      out.max_lag_deg =
+          std::max(out.max_lag_deg, std::abs(q.deg[i] - robot.servos().commands().deg[i]));
     out.fell = out.fell || robot.fallen();
   }
   out.forward_mm = robot.torso_pose().x_mm - x0;
