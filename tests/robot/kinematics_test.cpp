@@ -78,6 +78,25 @@ TEST(MujocoFk, PosesWorkedByHandMatchWithin1mm) {
   expect_near(down.camera_axis, {0, 0, -1}, 1e-6, "axis looking down");
 }
 
+TEST(MujocoFk, TheRenderingCameraLooksAlongTheCameraSitesXWithZUp) {
+  const auto m = scene();
+  mjData* d = mj_makeData(m->model());
+  d->qpos[m->qpos_adr(JointId::neck_pan)] = 0.4;
+  d->qpos[m->qpos_adr(JointId::neck_tilt)] = -0.5;
+  mj_kinematics(m->model(), d);
+  mj_camlight(m->model(), d);
+  const mjtNum* c = d->cam_xmat + 9 * m->camera_id();     // columns: camera x, y, z in the world
+  const mjtNum* s = d->site_xmat + 9 * m->camera_site();  // columns: site x, y, z
+  for (int row = 0; row < 3; ++row) {
+    EXPECT_NEAR(-c[3 * row + 2], s[3 * row + 0], 1e-9) << "MuJoCo cameras look along -z";
+    EXPECT_NEAR(c[3 * row + 1], s[3 * row + 2], 1e-9) << "image up is the site's z";
+    EXPECT_NEAR(d->cam_xpos[3 * m->camera_id() + row], d->site_xpos[3 * m->camera_site() + row],
+                1e-12);
+  }
+  EXPECT_NEAR(m->model()->cam_fovy[m->camera_id()], 45.2, 1e-9);
+  mj_deleteData(d);
+}
+
 TEST(JointSigns, LegsMoveTheWayTheTekkotsuConventionSays) {
   MujocoFk fk(scene());
   const BodyFrameFk zero = fk.compute(zero_pose());

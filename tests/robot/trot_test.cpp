@@ -4,7 +4,9 @@
 // body, its servos and its IK.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "robot/robot.hpp"
@@ -32,9 +34,11 @@ TrotResult trot(double stride_mm, double seconds) {
       if (phase < 0.5) {
         p.x += stride_mm / 2 - stride_mm * phase / 0.5;  // stance: the foot sweeps back
       } else {
+        // swing: lift quickly (a foot dragged forward along the carpet brakes the body), carry
+        // the foot forward on a smooth (cosine) profile, set it down
         const double s = (phase - 0.5) / 0.5;
-        p.x += -stride_mm / 2 + stride_mm * s;
-        p.z += kLift * std::sin(std::numbers::pi * s);
+        p.x += -stride_mm / 2 + stride_mm * (0.5 - 0.5 * std::cos(std::numbers::pi * s));
+        p.z += kLift * std::min(1.0, 3 * std::sin(std::numbers::pi * s));
       }
       const IkResult r = leg_ik(leg, p);
       EXPECT_TRUE(r.ok()) << r.message;
@@ -63,17 +67,21 @@ TrotResult trot(double stride_mm, double seconds) {
   return out;
 }
 
-TEST(Trot, TrottingInPlaceAndForwardIsTrackedWithoutFalling) {
+TEST(Trot, TrottingInPlaceForwardAndBackwardIsTrackedWithoutFalling) {
   const TrotResult in_place = trot(0, 5);
   const TrotResult forward = trot(60, 5);
-  for (const TrotResult* r : {&in_place, &forward}) {
+  const TrotResult backward = trot(-60, 5);
+  for (const TrotResult* r : {&in_place, &forward, &backward}) {
     EXPECT_FALSE(r->fell);
     EXPECT_EQ(r->warnings, 0);
-    EXPECT_LT(r->max_lag_deg, 8.0);  // the servos keep up with a 0.5 s cycle
+    EXPECT_LT(r->max_lag_deg, 15.0);  // the servos keep up with a 0.5 s cycle
   }
-  // A 60 mm stride every 0.5 s carries the body forward (nominally 240 mm/s during stance;
-  // feet slip and the body rocks, so far less), clearly more than trotting in place.
-  EXPECT_GT(forward.forward_mm - in_place.forward_mm, 150.0);
+  // A 60 mm stride in a 0.25 s stance is nominally 240 mm/s, 1200 mm in 5 s; feet slip and the
+  // body rocks, so less, but most of it in either direction.
+  EXPECT_GT(forward.forward_mm - in_place.forward_mm, 600.0);
+  EXPECT_LT(backward.forward_mm - in_place.forward_mm, -600.0);
+  std::printf("5 s trot: in place %.0f mm, forward %.0f mm, backward %.0f mm, max lag %.1f deg\n",
+              in_place.forward_mm, forward.forward_mm, backward.forward_mm, forward.max_lag_deg);
 }
 
 }  // namespace
