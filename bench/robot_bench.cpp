@@ -83,6 +83,17 @@ void BM_RobotTrottingFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_RobotTrottingFrame);
 
+// The IK alone, per leg solve (the trot above makes four per frame).
+void BM_LegIk(benchmark::State& state) {
+  double z = -100;
+  for (auto _ : state) {
+    z = z < -120 ? -100 : z - 0.01;
+    benchmark::DoNotOptimize(leg_ik(Leg::LF, {70, 67.2, z}));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LegIk);
+
 }  // namespace
 }  // namespace laylearn
 
