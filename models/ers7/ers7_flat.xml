@@ -19,4 +19,9 @@
     <geom name="carpet" type="plane" size="3 3 0.1" material="carpet" friction="1.0 0.005 0.0001"/>
   </worldbody>
   <include file="ers7.xml"/>
+  <!-- "stand": the robot settled in default_stance() (src/robot/robot.cpp); load it in
+       mujoco-simulate with "Load key". A test keeps its ctrl equal to default_stance(). -->
+  <keyframe>
+    <key name="stand" qpos="7.7068e-05 0 0.12439 1 0 0.00069873 0 -0.70288 0.0006184 1.4105 -0.70288 0.0006184 1.4105 -0.73645 0.00034901 1.5782 -0.73645 0.00034901 1.5782 -0.0094176 0 -0.011399 -0.054443" ctrl="-0.70378 0 1.4025 -0.70378 0 1.4025 -0.73741 0 1.5727 -0.73741 0 1.5727 0 0 0 -0.05236"/>
+  </keyframe>
 </mujoco>

@@ -20,4 +20,9 @@
     </body>
   </worldbody>
   <include file="ers7.xml"/>
+  <!-- "chin_trap": the state the ChinTrap test reaches (front lowered, tilt commanded to -75 and
+       stalled at about -64 on the ball); for looking at it in mujoco-simulate. -->
+  <keyframe>
+    <key name="chin_trap" qpos="0.13676 0 0.041218 0.99891 0 0.046609 0 0.0016051 0 0.10959 0.99853 0 0.054249 0 -0.87715 0.00017109 1.8981 -0.87715 0.00017109 1.8981 -0.81454 0.00043724 1.7458 -0.81454 0.00043724 1.7458 -1.1127 0 0.36259 -0.035742" ctrl="-0.87851 0 1.8932 -0.87851 0 1.8932 -0.81773 0 1.738 -0.81773 0 1.738 -1.309 0 0.2618 -0.05236"/>
+  </keyframe>
 </mujoco>

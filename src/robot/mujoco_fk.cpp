@@ -4,7 +4,7 @@
 
 namespace laylearn {
 
-Vec3mm world_to_body_mm(const mjModel*, const mjData* d, int torso_body, const mjtNum* world_m) {
+Vec3mm world_to_body_mm(const mjData* d, int torso_body, const mjtNum* world_m) {
   const mjtNum* p = d->xpos + 3 * torso_body;
   const mjtNum* r = d->xmat + 9 * torso_body;  // row-major body->world rotation
   const mjtNum v[3] = {world_m[0] - p[0], world_m[1] - p[1], world_m[2] - p[2]};
@@ -29,16 +29,16 @@ BodyFrameFk MujocoFk::compute(const JointAngles& angles) {
   BodyFrameFk out;
   for (Leg leg : kLegs)
     out.feet_mm[index(leg)] =
-        world_to_body_mm(m, d_, torso, d_->geom_xpos + 3 * model_->foot_geom(leg));
+        world_to_body_mm(d_, torso, d_->geom_xpos + 3 * model_->foot_geom(leg));
   const int site = model_->camera_site();
-  out.camera_mm = world_to_body_mm(m, d_, torso, d_->site_xpos + 3 * site);
+  out.camera_mm = world_to_body_mm(d_, torso, d_->site_xpos + 3 * site);
   const mjtNum* sm = d_->site_xmat + 9 * site;  // column 0 is the site's x axis in the world
   const mjtNum tip[3] = {d_->site_xpos[3 * site] + sm[0], d_->site_xpos[3 * site + 1] + sm[3],
                          d_->site_xpos[3 * site + 2] + sm[6]};
-  const Vec3mm t = world_to_body_mm(m, d_, torso, tip);
+  const Vec3mm t = world_to_body_mm(d_, torso, tip);
   out.camera_axis = {(t.x - out.camera_mm.x) / 1000, (t.y - out.camera_mm.y) / 1000,
                      (t.z - out.camera_mm.z) / 1000};
-  out.chin_mm = world_to_body_mm(m, d_, torso, d_->geom_xpos + 3 * model_->chin_geom());
+  out.chin_mm = world_to_body_mm(d_, torso, d_->geom_xpos + 3 * model_->chin_geom());
   return out;
 }
 

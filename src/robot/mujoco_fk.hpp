@@ -20,7 +20,7 @@ struct BodyFrameFk {
 };
 
 // A world point expressed in the torso's frame of `d` (mm); world in metres.
-Vec3mm world_to_body_mm(const mjModel* m, const mjData* d, int torso_body, const mjtNum* world_m);
+Vec3mm world_to_body_mm(const mjData* d, int torso_body, const mjtNum* world_m);
 
 // Owns a scratch mjData: one per thread.
 class MujocoFk {

@@ -12,8 +12,6 @@ namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
 
-void quat_mul(const double a[4], const double b[4], double out[4]) { mju_mulQuat(out, a, b); }
-
 }  // namespace
 
 JointAngles default_stance() {
@@ -66,8 +64,8 @@ void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngle
   mju_axisAngle2Quat(qyaw, z_axis, heading_deg * kRad);
   mju_axisAngle2Quat(qpitch, y_axis, pitch);
   mju_axisAngle2Quat(qroll, x_axis, roll);
-  quat_mul(qyaw, qpitch, tmp);
-  quat_mul(tmp, qroll, q);
+  mju_mulQuat(tmp, qyaw, qpitch);
+  mju_mulQuat(q, tmp, qroll);
   mjtNum* root = d_->qpos + model_->root_qpos_adr();
   root[0] = x_mm / 1000;
   root[1] = y_mm / 1000;

@@ -62,7 +62,7 @@ TrapRun lower_head(bool with_ball) {
           (robot.head_tilt_deg() - prev) / RobotModel::kFrameSeconds,
           robot.chin_contact(),
           robot.fallen(),
-          world_to_body_mm(m, d, robot.robot_model().torso_body(), d->xpos + 3 * ball),
+          world_to_body_mm(d, robot.robot_model().torso_body(), d->xpos + 3 * ball),
           robot.warnings()};
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "robot/model.hpp"
+#include "robot/robot.hpp"
 
 namespace laylearn {
 namespace {
@@ -54,6 +55,18 @@ TEST(RobotModel, JointAndServoRangesAreSonysLimits) {
   }
   EXPECT_EQ(joint_info(JointId::LF_rotator).upper_deg, 130);
   EXPECT_EQ(joint_info(JointId::RH_rotator).lower_deg, -130);
+}
+
+TEST(RobotModel, TheViewersStandKeyframeIsTheDefaultStance) {
+  const mjModel* m = scene()->model();
+  const int key = mj_name2id(m, mjOBJ_KEY, "stand");
+  ASSERT_GE(key, 0);
+  const JointAngles stance = default_stance();
+  for (std::size_t i = 0; i < kNumJoints; ++i) {
+    const JointId j = joint_at(i);
+    EXPECT_NEAR(m->key_ctrl[key * m->nu + scene()->actuator_id(j)], stance[j] * kRad, 1e-4)
+        << joint_name(j);
+  }
 }
 
 TEST(RobotModel, MissingOrBrokenScenesAreInputErrors) {
