@@ -12,6 +12,24 @@ namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
 
+// World height of a geom's lowest point (exact for spheres, capsules and boxes; the bounding
+// sphere for anything else).
+double lowest_point_z(const mjModel* m, const mjData* d, int g) {
+  const mjtNum* size = m->geom_size + 3 * g;
+  const mjtNum* r = d->geom_xmat + 9 * g;  // row 2 = world z of the geom's x, y, z axes
+  const double z = d->geom_xpos[3 * g + 2];
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE:
+      return z - size[0];
+    case mjGEOM_CAPSULE:
+      return z - std::abs(r[8]) * size[1] - size[0];
+    case mjGEOM_BOX:
+      return z - std::abs(r[6]) * size[0] - std::abs(r[7]) * size[1] - std::abs(r[8]) * size[2];
+    default:
+      return z - m->geom_rbound[g];
+  }
+}
+
 }  // namespace
 
 JointAngles default_stance() {
@@ -72,11 +90,11 @@ void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngle
   root[2] = 0;
   for (int k = 0; k < 4; ++k) root[3 + k] = q[k];
   mj_kinematics(m, d_);
-  // Lower it until the lowest foot ball just touches the floor.
+  // Lower it until its lowest colliding geom (a foot, for any sensible stance) touches the floor.
   double lowest = std::numeric_limits<double>::infinity();
-  for (Leg leg : kLegs)
-    lowest = std::min(lowest, d_->geom_xpos[3 * model_->foot_geom(leg) + 2] -
-                                  m->geom_size[3 * model_->foot_geom(leg)]);
+  for (int g = 0; g < m->ngeom; ++g)
+    if (model_->is_robot_geom(g) && (m->geom_contype[g] || m->geom_conaffinity[g]))
+      lowest = std::min(lowest, lowest_point_z(m, d_, g));
   root[2] = -lowest;
   mj_forward(m, d_);
 

@@ -57,5 +57,31 @@ TEST(Standing, DefaultStanceRestsLevelOnAllFourPaws) {
   EXPECT_LT(std::abs(v.forward_mm_s) + std::abs(v.left_mm_s) + std::abs(v.vz_mm_s), 1.0);
 }
 
+TEST(Standing, StraightLegsStandTheTorsoOnTheFootBalls) {
+  // At zero the foot-ball centres are 134.74 (front) and 135.78 (hind) mm below J1 and the
+  // balls have radius 13: the torso origin stands 148.3 mm up, the longer hind legs pitching it
+  // atan(1.04 / 129.4) = 0.46 deg nose-down (+ pitch).
+  Robot robot(scene());
+  robot.reset(0, 0, 0, zero_pose());
+  for (int f = 0; f < 125; ++f) robot.step_frame();
+  const TorsoPose p = robot.torso_pose();
+  EXPECT_NEAR(p.z_mm, 148.3, 1.0);
+  EXPECT_NEAR(p.pitch_deg, 0.46, 0.1);
+  EXPECT_FALSE(robot.fallen());
+  EXPECT_EQ(robot.warnings(), 0);
+}
+
+TEST(Standing, LegsStretchedForwardLeaveItLyingOnItsChestAndFallen) {
+  // Rotators at 90 deg point every leg horizontally away from the body: reset lowers the robot
+  // until its lowest geom (the chest block, 55 mm below J1) meets the floor.
+  JointAngles flat = zero_pose();
+  for (Leg leg : kLegs) flat[leg_joint(leg, 0)] = 90;
+  Robot robot(scene());
+  robot.reset(0, 0, 0, flat);
+  EXPECT_EQ(robot.warnings(), 0);
+  EXPECT_LT(robot.torso_pose().z_mm, 60.0);
+  EXPECT_TRUE(robot.fallen()) << "a torso on the floor counts as fallen";
+}
+
 }  // namespace
 }  // namespace laylearn
