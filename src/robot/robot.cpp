@@ -108,6 +108,9 @@ void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngle
 
 void Robot::set_targets_deg(const JointAngles& targets) { servos_.set_targets(targets); }
 void Robot::set_target_deg(JointId j, double deg) { servos_.set_target(j, deg); }
+void Robot::set_targets_deg(std::initializer_list<std::pair<JointId, double>> subset) {
+  for (const auto& [j, deg] : subset) servos_.set_target(j, deg);
+}
 void Robot::set_leg_targets_deg(Leg leg, const LegAngles& a) {
   servos_.set_target(leg_joint(leg, 0), a.rotator_deg);
   servos_.set_target(leg_joint(leg, 1), a.elevator_deg);

@@ -6,7 +6,9 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
+#include <utility>
 
 #include "robot/joints.hpp"
 #include "robot/kinematics.hpp"
@@ -61,6 +63,8 @@ class Robot {
 
   void set_targets_deg(const JointAngles& targets);
   void set_target_deg(JointId j, double deg);
+  // A subset: {{JointId::neck_tilt, -60}, {JointId::head_nod, 15}}; the other targets stay.
+  void set_targets_deg(std::initializer_list<std::pair<JointId, double>> subset);
   void set_leg_targets_deg(Leg leg, const LegAngles& a);
   // One 8 ms control frame: servo commands advance (velocity-limited), then physics steps.
   void step_frame();

@@ -50,8 +50,7 @@ TrapRun lower_head(bool with_ball) {
   d->qpos[adr + 1] = 0;
   d->qpos[adr + 2] = 0.042;
   mj_forward(m, d);
-  robot.set_target_deg(JointId::neck_tilt, -75);
-  robot.set_target_deg(JointId::head_nod, 15);
+  robot.set_targets_deg({{JointId::neck_tilt, -75}, {JointId::head_nod, 15}});
   double prev = 0;
   for (int f = 0; f < 250; ++f) {
     prev = robot.head_tilt_deg();
