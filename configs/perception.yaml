@@ -1,0 +1,32 @@
+# The simulated senses of the ERS-7: every noise setting in one place (read by
+# read_perception_config in src/robot/perception_config.cpp; every key is optional and these
+# are the defaults). The random draws come from the trial's seed. Units as the paper: mm, deg.
+# The model behind each number: docs/field-and-perception.md.
+
+camera:                      # facts.md section 6
+  frame_rate_hz: 30          # a frame every 33.3 ms (the control step is 8 ms)
+  fov_horizontal_deg: 56.9
+  fov_vertical_deg: 45.2
+  width_px: 208              # working resolution: focal length 191.9 px
+  height_px: 160
+
+ball:
+  # Distance comes from the ball's apparent diameter d (px): D = r / sin(atan(d / 2f)).
+  # One pixel of diameter is worth about D^2 / (2 f r) = 62 mm at 1 m, 250 mm at 2 m.
+  size_noise_sd_px: 0.5      # blob-diameter error before rounding (segmentation edge jitter)
+  pixel_quantisation: true   # diameter rounded to whole pixels, centre to pixel centres
+  bearing_noise_sd_deg: 1.0  # direction error of the blob centre, each image axis
+  miss_probability: 0.02     # a visible ball is missed in a frame
+  min_diameter_px: 4         # smaller blobs are rejected: the ball is seen up to ~4.4 m
+  persist_frames: 4          # the last estimate stays valid 4 frames (133 ms) after a loss
+  reference_point_mm: [67.5, 0]  # BallAngle/BallDistance origin in the body frame: the neck base
+
+localisation:                # true torso pose + fresh Gaussian noise on every estimate
+  position_sd_mm: 100        # each of x and y
+  heading_sd_deg: 10
+
+head_tracker:
+  gain: 0.7                  # fraction of the image error corrected per camera frame
+  scan_pan_limit_deg: 80     # the scan sweeps pan between -80 and +80
+  scan_pan_speed_deg_s: 120  # a sweep takes 1.3 s
+  scan_pitches_deg: [-15, -40]  # camera pitch of the far row, then the near row

@@ -1,0 +1,101 @@
+// Ball perception from the simulated ERS-7 camera, at the camera's frame rate.
+//
+// Each frame the ball is seen when its centre projects inside the image, its apparent diameter
+// is at least min_diameter_px (which sets the range), nothing lies between the camera and the
+// ball (mj_ray, the camera's own body excluded) and the detector does not miss it by chance.
+// Distance is estimated from the apparent diameter as a colour-blob detector would, direction
+// from the blob centre; both carry noise and pixel quantisation (docs/field-and-perception.md).
+// The result is expressed as the paper's layer-2 inputs: BallAngle and BallDistance.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <string>
+
+#include "core/rng.hpp"
+#include "robot/perception_config.hpp"
+
+namespace laylearn {
+
+// Where the camera is: a site whose frame has x along the optical axis, y left, z up (image
+// up), the body carrying it (excluded from occlusion rays) and the body whose frame is the
+// robot's body frame (x forward, y left, z up), from which BallAngle/BallDistance are measured.
+struct CameraRig {
+  int site_id = -1;
+  int body_id = -1;
+  int torso_body_id = -1;
+};
+
+// Looks the rig up by name; body_id is the site's body. Throws std::invalid_argument naming
+// what is missing.
+CameraRig find_camera_rig(const mjModel* model, const std::string& camera_site = "camera",
+                          const std::string& torso_body = "torso");
+
+// The ball's position as the behaviours use it: on the ground plane, relative to the
+// reference point of the body frame (PerceptionNoise::reference_*), polar.
+struct BallPolar {
+  double angle_deg = 0;    // BallAngle: 0 straight ahead along the body's heading, + to the left
+  double distance_mm = 0;  // BallDistance
+};
+
+struct BallPercept {
+  double time_s = 0;          // simulation time of the frame
+  bool seen = false;          // detected in this frame
+  bool valid = false;         // seen now or within persist_frames: angle/distance are usable
+  int frames_since_seen = 0;  // 0 when seen now; counts frames since, if ever seen
+  BallPolar ball;             // the estimate (fresh when seen, remembered when only valid)
+  // Where the estimate lies in the current image (deg, + left / + up of the optical axis):
+  // measured when seen, the remembered estimate projected when only valid. The head tracker
+  // centres these.
+  double image_azimuth_deg = 0;
+  double image_elevation_deg = 0;
+  double diameter_px = 0;          // measured blob diameter (0 when not seen)
+  double camera_distance_mm = 0;   // distance camera -> ball centre estimated from the diameter
+};
+
+// Why a ball was not seen in a frame, for tests and logs.
+enum class Visibility { visible, behind, outside_fov, too_far, occluded, missed };
+
+class BallPerception {
+ public:
+  // ball_body: the ball's body (its first sphere geom gives the radius). The Rng must outlive
+  // this object. Throws std::invalid_argument on ids that do not fit the model.
+  BallPerception(const mjModel* model, CameraRig rig, int ball_body, const CameraSpec& camera,
+                 const PerceptionNoise& noise, Rng& rng);
+
+  // Whether a camera frame is due at time t (frames at k / frame_rate, k = 0, 1, ...).
+  bool due(double t_s) const;
+  // Processes one frame from data (kinematics must be current: after mj_step or mj_forward).
+  BallPercept observe(const mjData* data);
+  const BallPercept& last() const { return last_; }
+  Visibility last_visibility() const { return last_visibility_; }
+  void reset();  // forget the ball and restart the frame clock (a new trial)
+
+  // Ground truth in the same terms as the percept (for logs and tests, not for behaviours).
+  BallPolar true_ball(const mjData* data) const;
+  // The visibility test alone, without noise or the chance miss.
+  Visibility visibility(const mjData* data) const;
+
+ private:
+  BallPolar polar_from_world(const mjData* data, const std::array<double, 3>& p) const;
+  std::array<double, 3> to_camera(const mjData* data, const std::array<double, 3>& p) const;
+
+  const mjModel* model_;
+  CameraRig rig_;
+  int ball_body_;
+  double radius_m_;
+  CameraSpec camera_;
+  PerceptionNoise noise_;
+  Rng* rng_;
+  double focal_px_;
+  long next_frame_ = 0;
+  bool ever_seen_ = false;
+  std::array<double, 3> memory_world_{};  // last seen estimate, world frame (m)
+  BallPercept last_;
+  Visibility last_visibility_ = Visibility::too_far;
+};
+
+const char* to_string(Visibility v);
+
+}  // namespace laylearn
