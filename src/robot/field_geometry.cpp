@@ -22,11 +22,11 @@ std::vector<WallSegment> make_segments() {
   std::vector<WallSegment> s;
   for (const double sx : {1.0, -1.0}) {
     for (const double sy : {1.0, -1.0}) {
-      s.push_back({{sx * (X - c), sy * Y}, {sx * X, sy * (Y - c)}});    // corner hypotenuse
-      s.push_back({{sx * X, sy * (Y - c)}, {sx * X, sy * g}});          // end wall piece
-      s.push_back({{sx * X, sy * g}, {sx * back, sy * g}});             // goal side wall
+      s.push_back({{sx * (X - c), sy * Y}, {sx * X, sy * (Y - c)}});  // corner hypotenuse
+      s.push_back({{sx * X, sy * (Y - c)}, {sx * X, sy * g}});        // end wall piece
+      s.push_back({{sx * X, sy * g}, {sx * back, sy * g}});           // goal side wall
     }
-    s.push_back({{sx * back, -g}, {sx * back, g}});                      // goal back wall
+    s.push_back({{sx * back, -g}, {sx * back, g}});  // goal back wall
   }
   for (const double sy : {1.0, -1.0}) s.push_back({{-(X - c), sy * Y}, {X - c, sy * Y}});  // side
   return s;
@@ -41,7 +41,8 @@ const std::vector<WallSegment>& field_wall_segments() {
 
 double distance_to_nearest_wall_mm(double x_mm, double y_mm) {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& s : field_wall_segments()) best = std::min(best, distance_to_segment(s, x_mm, y_mm));
+  for (const auto& s : field_wall_segments())
+    best = std::min(best, distance_to_segment(s, x_mm, y_mm));
   return best;
 }
 

@@ -12,8 +12,8 @@ namespace field {
 inline constexpr double kHalfLengthMm = 2200.0;  // goal line at x = +-2200
 inline constexpr double kHalfWidthMm = 1450.0;   // side walls' inner faces at y = +-1450
 inline constexpr double kWallThicknessMm = 100.0;
-inline constexpr double kWallHeightMm = 100.0;   // unverified (facts.md section 7)
-inline constexpr double kCornerLegMm = 500.0;    // corner triangles' legs along each wall
+inline constexpr double kWallHeightMm = 100.0;  // unverified (facts.md section 7)
+inline constexpr double kCornerLegMm = 500.0;   // corner triangles' legs along each wall
 inline constexpr double kGoalHalfWidthMm = 300.0;
 inline constexpr double kGoalDepthMm = 300.0;
 inline constexpr double kGoalHeightMm = 300.0;

@@ -37,10 +37,12 @@ HeadAngles HeadTracker::scan_step(double dt_s) {
     scan_direction_ = -scan_direction_;
     scan_row_ = (scan_row_ + 1) % static_cast<int>(settings_.scan_pitches_deg.size());
   }
-  return head_for_camera(scan_pan_, settings_.scan_pitches_deg[static_cast<std::size_t>(scan_row_)]);
+  return head_for_camera(scan_pan_,
+                         settings_.scan_pitches_deg[static_cast<std::size_t>(scan_row_)]);
 }
 
-HeadAngles HeadTracker::update(const BallPercept& percept, const HeadAngles& measured, double dt_s) {
+HeadAngles HeadTracker::update(const BallPercept& percept, const HeadAngles& measured,
+                               double dt_s) {
   const bool new_frame = percept.time_s != last_frame_time_;
   last_frame_time_ = percept.time_s;
   if (percept.valid) {
@@ -51,7 +53,8 @@ HeadAngles HeadTracker::update(const BallPercept& percept, const HeadAngles& mea
           measured.tilt_deg + measured.nod_deg + settings_.gain * percept.image_elevation_deg;
       target_ = head_for_camera(pan, pitch);
       has_target_ = true;
-      if (percept.seen && std::abs(target_.pan_deg) > 1.0) last_seen_side_ = target_.pan_deg > 0 ? 1 : -1;
+      if (percept.seen && std::abs(target_.pan_deg) > 1.0)
+        last_seen_side_ = target_.pan_deg > 0 ? 1 : -1;
     }
     scanning_ = false;
     return target_;
@@ -59,13 +62,16 @@ HeadAngles HeadTracker::update(const BallPercept& percept, const HeadAngles& mea
   if (!scanning_) {
     // Start a scan where the head is, sweeping first towards where the ball was last seen.
     scanning_ = true;
-    scan_pan_ = std::clamp(measured.pan_deg, -settings_.scan_pan_limit_deg, settings_.scan_pan_limit_deg);
+    scan_pan_ =
+        std::clamp(measured.pan_deg, -settings_.scan_pan_limit_deg, settings_.scan_pan_limit_deg);
     scan_direction_ = last_seen_side_ > 0 ? 1 : -1;
     // The row nearest the current camera pitch.
     const double pitch = measured.tilt_deg + measured.nod_deg;
     std::size_t best = 0;
     for (std::size_t i = 1; i < settings_.scan_pitches_deg.size(); ++i) {
-      if (std::abs(settings_.scan_pitches_deg[i] - pitch) < std::abs(settings_.scan_pitches_deg[best] - pitch)) best = i;
+      if (std::abs(settings_.scan_pitches_deg[i] - pitch) <
+          std::abs(settings_.scan_pitches_deg[best] - pitch))
+        best = i;
     }
     scan_row_ = static_cast<int>(best);
   }

@@ -47,8 +47,8 @@ class HeadTracker {
   double last_frame_time_ = -1;
   double scan_pan_ = 0;
   int scan_row_ = 0;
-  int scan_direction_ = 1;    // +1 sweeping left, -1 sweeping right
-  double last_seen_side_ = 1; // the side the ball was last seen on: the scan looks there first
+  int scan_direction_ = 1;     // +1 sweeping left, -1 sweeping right
+  double last_seen_side_ = 1;  // the side the ball was last seen on: the scan looks there first
 };
 
 }  // namespace laylearn

@@ -21,12 +21,18 @@ double to_pixel_centre(double u) { return std::floor(u) + 0.5; }
 
 const char* to_string(Visibility v) {
   switch (v) {
-    case Visibility::visible: return "visible";
-    case Visibility::behind: return "behind";
-    case Visibility::outside_fov: return "outside_fov";
-    case Visibility::too_far: return "too_far";
-    case Visibility::occluded: return "occluded";
-    case Visibility::missed: return "missed";
+    case Visibility::visible:
+      return "visible";
+    case Visibility::behind:
+      return "behind";
+    case Visibility::outside_fov:
+      return "outside_fov";
+    case Visibility::too_far:
+      return "too_far";
+    case Visibility::occluded:
+      return "occluded";
+    case Visibility::missed:
+      return "missed";
   }
   return "?";
 }
@@ -38,18 +44,28 @@ CameraRig find_camera_rig(const mjModel* model, const std::string& camera_site,
   if (rig.site_id < 0) throw std::invalid_argument("the model has no site '" + camera_site + "'");
   rig.body_id = model->site_bodyid[rig.site_id];
   rig.torso_body_id = mj_name2id(model, mjOBJ_BODY, torso_body.c_str());
-  if (rig.torso_body_id < 0) throw std::invalid_argument("the model has no body '" + torso_body + "'");
+  if (rig.torso_body_id < 0)
+    throw std::invalid_argument("the model has no body '" + torso_body + "'");
   return rig;
 }
 
 BallPerception::BallPerception(const mjModel* model, CameraRig rig, int ball_body,
                                const CameraSpec& camera, const PerceptionNoise& noise, Rng& rng)
-    : model_(model), rig_(rig), ball_body_(ball_body), camera_(camera), noise_(noise), rng_(&rng),
+    : model_(model),
+      rig_(rig),
+      ball_body_(ball_body),
+      camera_(camera),
+      noise_(noise),
+      rng_(&rng),
       focal_px_(camera.focal_px()) {
-  if (rig.site_id < 0 || rig.site_id >= model->nsite) throw std::invalid_argument("BallPerception: bad camera site id");
-  if (rig.body_id < 0 || rig.body_id >= model->nbody) throw std::invalid_argument("BallPerception: bad camera body id");
-  if (rig.torso_body_id < 0 || rig.torso_body_id >= model->nbody) throw std::invalid_argument("BallPerception: bad torso body id");
-  if (ball_body <= 0 || ball_body >= model->nbody) throw std::invalid_argument("BallPerception: bad ball body id");
+  if (rig.site_id < 0 || rig.site_id >= model->nsite)
+    throw std::invalid_argument("BallPerception: bad camera site id");
+  if (rig.body_id < 0 || rig.body_id >= model->nbody)
+    throw std::invalid_argument("BallPerception: bad camera body id");
+  if (rig.torso_body_id < 0 || rig.torso_body_id >= model->nbody)
+    throw std::invalid_argument("BallPerception: bad torso body id");
+  if (ball_body <= 0 || ball_body >= model->nbody)
+    throw std::invalid_argument("BallPerception: bad ball body id");
   radius_m_ = -1;
   for (int g = 0; g < model->ngeom; ++g) {
     if (model->geom_bodyid[g] == ball_body && model->geom_type[g] == mjGEOM_SPHERE) {
@@ -57,7 +73,8 @@ BallPerception::BallPerception(const mjModel* model, CameraRig rig, int ball_bod
       break;
     }
   }
-  if (radius_m_ <= 0) throw std::invalid_argument("BallPerception: the ball body has no sphere geom");
+  if (radius_m_ <= 0)
+    throw std::invalid_argument("BallPerception: the ball body has no sphere geom");
 }
 
 bool BallPerception::due(double t_s) const {
@@ -81,7 +98,8 @@ std::array<double, 3> BallPerception::to_camera(const mjData* data,
   return out;
 }
 
-BallPolar BallPerception::polar_from_world(const mjData* data, const std::array<double, 3>& p) const {
+BallPolar BallPerception::polar_from_world(const mjData* data,
+                                           const std::array<double, 3>& p) const {
   const mjtNum* t = data->xpos + 3 * rig_.torso_body_id;
   const mjtNum* R = data->xmat + 9 * rig_.torso_body_id;
   const double rx = noise_.reference_x_mm / 1000.0, ry = noise_.reference_y_mm / 1000.0;
@@ -105,7 +123,8 @@ Visibility BallPerception::visibility(const mjData* data) const {
   if (pc[0] <= 0 || dist <= radius_m_) return Visibility::behind;
   const double half_h = std::tan(0.5 * camera_.fov_horizontal_deg / kDeg);
   const double half_v = std::tan(0.5 * camera_.fov_vertical_deg / kDeg);
-  if (std::abs(pc[1] / pc[0]) > half_h || std::abs(pc[2] / pc[0]) > half_v) return Visibility::outside_fov;
+  if (std::abs(pc[1] / pc[0]) > half_h || std::abs(pc[2] / pc[0]) > half_v)
+    return Visibility::outside_fov;
   const double diameter_px = 2.0 * focal_px_ * std::tan(std::asin(radius_m_ / dist));
   if (diameter_px < noise_.min_diameter_px) return Visibility::too_far;
   const mjtNum* c = data->site_xpos + 3 * rig_.site_id;

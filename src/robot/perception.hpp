@@ -50,8 +50,8 @@ struct BallPercept {
   // centres these.
   double image_azimuth_deg = 0;
   double image_elevation_deg = 0;
-  double diameter_px = 0;          // measured blob diameter (0 when not seen)
-  double camera_distance_mm = 0;   // distance camera -> ball centre estimated from the diameter
+  double diameter_px = 0;         // measured blob diameter (0 when not seen)
+  double camera_distance_mm = 0;  // distance camera -> ball centre estimated from the diameter
 };
 
 // Why a ball was not seen in a frame, for tests and logs.

@@ -13,7 +13,8 @@ double read_in(const ConfigNode& map, const char* key, double fallback, double l
   const auto node = map.get(key);
   if (!node) return fallback;
   const double v = node->as_double();
-  if (v < lo || v > hi) node->fail(std::string(what) + " in [" + fmt_num(lo) + ", " + fmt_num(hi) + "]", fmt_num(v));
+  if (v < lo || v > hi)
+    node->fail(std::string(what) + " in [" + fmt_num(lo) + ", " + fmt_num(hi) + "]", fmt_num(v));
   return v;
 }
 
@@ -30,7 +31,8 @@ int read_int_in(const ConfigNode& map, const char* key, int fallback, int lo, in
 }
 
 CameraSpec read_camera(const ConfigNode& n) {
-  n.check_keys({"frame_rate_hz", "fov_horizontal_deg", "fov_vertical_deg", "width_px", "height_px"});
+  n.check_keys(
+      {"frame_rate_hz", "fov_horizontal_deg", "fov_vertical_deg", "width_px", "height_px"});
   CameraSpec c;
   c.frame_rate_hz = read_in(n, "frame_rate_hz", c.frame_rate_hz, 1, 1000, "frames per second");
   c.fov_horizontal_deg = read_in(n, "fov_horizontal_deg", c.fov_horizontal_deg, 1, 170, "degrees");
@@ -44,12 +46,15 @@ PerceptionNoise read_ball(const ConfigNode& n) {
   n.check_keys({"size_noise_sd_px", "pixel_quantisation", "bearing_noise_sd_deg",
                 "miss_probability", "min_diameter_px", "persist_frames", "reference_point_mm"});
   PerceptionNoise b;
-  b.size_noise_sd_px = read_in(n, "size_noise_sd_px", b.size_noise_sd_px, 0, 50, "a standard deviation (px)");
+  b.size_noise_sd_px =
+      read_in(n, "size_noise_sd_px", b.size_noise_sd_px, 0, 50, "a standard deviation (px)");
   b.pixel_quantisation = n.get_bool("pixel_quantisation", b.pixel_quantisation);
-  b.bearing_noise_sd_deg = read_in(n, "bearing_noise_sd_deg", b.bearing_noise_sd_deg, 0, 45, "a standard deviation (deg)");
+  b.bearing_noise_sd_deg = read_in(n, "bearing_noise_sd_deg", b.bearing_noise_sd_deg, 0, 45,
+                                   "a standard deviation (deg)");
   b.miss_probability = read_in(n, "miss_probability", b.miss_probability, 0, 1, "a probability");
   b.min_diameter_px = read_in(n, "min_diameter_px", b.min_diameter_px, 1, 1000, "a diameter (px)");
-  b.persist_frames = read_int_in(n, "persist_frames", b.persist_frames, 0, 1000, "a number of frames");
+  b.persist_frames =
+      read_int_in(n, "persist_frames", b.persist_frames, 0, 1000, "a number of frames");
   if (const auto ref = n.get("reference_point_mm")) {
     const auto xy = ref->items();
     if (xy.size() != 2) ref->fail("a list of two numbers [x, y] in the body frame (mm)");
@@ -66,8 +71,10 @@ PerceptionNoise read_ball(const ConfigNode& n) {
 LocalisationNoise read_localisation(const ConfigNode& n) {
   n.check_keys({"position_sd_mm", "heading_sd_deg"});
   LocalisationNoise l;
-  l.position_sd_mm = read_in(n, "position_sd_mm", l.position_sd_mm, 0, 5000, "a standard deviation (mm)");
-  l.heading_sd_deg = read_in(n, "heading_sd_deg", l.heading_sd_deg, 0, 180, "a standard deviation (deg)");
+  l.position_sd_mm =
+      read_in(n, "position_sd_mm", l.position_sd_mm, 0, 5000, "a standard deviation (mm)");
+  l.heading_sd_deg =
+      read_in(n, "heading_sd_deg", l.heading_sd_deg, 0, 180, "a standard deviation (deg)");
   return l;
 }
 
@@ -75,8 +82,10 @@ HeadTrackerSettings read_head_tracker(const ConfigNode& n) {
   n.check_keys({"gain", "scan_pan_limit_deg", "scan_pan_speed_deg_s", "scan_pitches_deg"});
   HeadTrackerSettings h;
   h.gain = read_in(n, "gain", h.gain, 0.01, 1, "a gain");
-  h.scan_pan_limit_deg = read_in(n, "scan_pan_limit_deg", h.scan_pan_limit_deg, 0, 88, "degrees (pan limit is 88)");
-  h.scan_pan_speed_deg_s = read_in(n, "scan_pan_speed_deg_s", h.scan_pan_speed_deg_s, 1, 600, "degrees per second");
+  h.scan_pan_limit_deg =
+      read_in(n, "scan_pan_limit_deg", h.scan_pan_limit_deg, 0, 88, "degrees (pan limit is 88)");
+  h.scan_pan_speed_deg_s =
+      read_in(n, "scan_pan_speed_deg_s", h.scan_pan_speed_deg_s, 1, 600, "degrees per second");
   if (const auto rows = n.get("scan_pitches_deg")) {
     const auto items = rows->items();
     if (items.empty()) rows->fail("a non-empty list of camera pitches (deg)", "an empty list");

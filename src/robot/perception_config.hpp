@@ -26,12 +26,12 @@ struct CameraSpec {
 // How the ball detector errs. Distances come from the ball's apparent diameter, so their error
 // grows with the square of the distance (docs/field-and-perception.md, "Perception").
 struct PerceptionNoise {
-  double size_noise_sd_px = 0.5;     // sd of the measured blob diameter, before quantisation
-  bool pixel_quantisation = true;    // diameter and centre rounded to whole pixels
-  double bearing_noise_sd_deg = 1.0; // sd of the ball centre's direction, each image axis
-  double miss_probability = 0.02;    // a visible ball is missed in a frame (segmentation failure)
-  double min_diameter_px = 4.0;      // smaller blobs are rejected: sets the range (~4.4 m)
-  int persist_frames = 4;            // frames the last estimate stays valid after a loss
+  double size_noise_sd_px = 0.5;      // sd of the measured blob diameter, before quantisation
+  bool pixel_quantisation = true;     // diameter and centre rounded to whole pixels
+  double bearing_noise_sd_deg = 1.0;  // sd of the ball centre's direction, each image axis
+  double miss_probability = 0.02;     // a visible ball is missed in a frame (segmentation failure)
+  double min_diameter_px = 4.0;       // smaller blobs are rejected: sets the range (~4.4 m)
+  int persist_frames = 4;             // frames the last estimate stays valid after a loss
   // BallDistance and BallAngle are measured from this point of the body frame (mm), projected
   // on the ground: the base of the neck, at the top front of the chest.
   double reference_x_mm = 67.5;
@@ -44,8 +44,8 @@ struct LocalisationNoise {
 };
 
 struct HeadTrackerSettings {
-  double gain = 0.7;                    // fraction of the image error corrected per camera frame
-  double scan_pan_limit_deg = 80.0;     // the scan sweeps pan between -limit and +limit
+  double gain = 0.7;                 // fraction of the image error corrected per camera frame
+  double scan_pan_limit_deg = 80.0;  // the scan sweeps pan between -limit and +limit
   double scan_pan_speed_deg_s = 120.0;
   std::vector<double> scan_pitches_deg = {-15.0, -40.0};  // camera pitch of each sweep row
 };

@@ -60,7 +60,8 @@ TEST(Ball, IsAFiftyGramHollowShellOfRadius42mm) {
 TEST(Ball, RolledBallDeceleratesAtTheRollingResistanceRateAndStops) {
   BallSim s;
   const int carpet = mj_name2id(s.m.get(), mjOBJ_GEOM, "carpet");
-  const double mu_r = std::max(s.m->geom_friction[3 * s.geom + 2], s.m->geom_friction[3 * carpet + 2]);
+  const double mu_r =
+      std::max(s.m->geom_friction[3 * s.geom + 2], s.m->geom_friction[3 * carpet + 2]);
   const double expected = 0.6 * mu_r * kG / s.r;
   EXPECT_GT(expected, 0.3);
   EXPECT_LT(expected, 1.0);
@@ -134,14 +135,18 @@ TEST(Ball, NeverLeavesTheField) {
           mj_step(s.m.get(), s.d.get());
           inside = inside_field(s.x() * 1000, s.y() * 1000);
           hop = std::max(hop, s.z());
-          const bool at_low_wall = std::abs(s.x()) < field::kHalfLengthMm / 1000.0 &&
-                                   distance_to_nearest_wall_mm(s.x() * 1000, s.y() * 1000) < s.r * 1000 + 5;
+          const bool at_low_wall =
+              std::abs(s.x()) < field::kHalfLengthMm / 1000.0 &&
+              distance_to_nearest_wall_mm(s.x() * 1000, s.y() * 1000) < s.r * 1000 + 5;
           if (at_low_wall && s.z() > worst_z) worst_z = s.z(), wx = s.x(), wy = s.y();
         }
         EXPECT_TRUE(inside) << "from " << p[0] << "," << p[1] << " heading " << k * 22.5 + 3
                             << " at " << speed << " m/s left at " << s.x() << "," << s.y();
         max_hop = std::max(max_hop, hop);
-        EXPECT_LT(worst_z, field::kWallHeightMm / 1000.0 + s.r) << "over a wall's top the walls from " << p[0] << "," << p[1] << " heading " << k * 22.5 + 3 << " at " << speed << (rolling ? " rolling" : " sliding") << " at " << wx << "," << wy;
+        EXPECT_LT(worst_z, field::kWallHeightMm / 1000.0 + s.r)
+            << "over a wall's top the walls from " << p[0] << "," << p[1] << " heading "
+            << k * 22.5 + 3 << " at " << speed << (rolling ? " rolling" : " sliding") << " at "
+            << wx << "," << wy;
         ++runs;
       }
     }

@@ -21,9 +21,10 @@ using test::kDeg;
 TEST(FieldModel, LoadsWithTheNamedPartsOfThe2004Field) {
   auto m = test::load_model("models/field/field_only.xml");
   ASSERT_TRUE(m);
-  for (const char* g : {"carpet", "ball", "wall_ypos", "wall_yneg", "wall_xpos_ypos", "wall_xneg_yneg",
-                        "wall_corner_xpos_ypos", "wall_goal_yellow_back", "wall_goal_blue_roof",
-                        "beacon_pink_yellow_top", "beacon_green_pink_bottom", "beacon_blue_pink_post"}) {
+  for (const char* g :
+       {"carpet", "ball", "wall_ypos", "wall_yneg", "wall_xpos_ypos", "wall_xneg_yneg",
+        "wall_corner_xpos_ypos", "wall_goal_yellow_back", "wall_goal_blue_roof",
+        "beacon_pink_yellow_top", "beacon_green_pink_bottom", "beacon_blue_pink_post"}) {
     EXPECT_GE(mj_name2id(m.get(), mjOBJ_GEOM, g), 0) << g;
   }
   // Carpet: 4.40 x 2.90 m drawn, at the world origin.
@@ -54,7 +55,8 @@ TEST(FieldModel, WallsInTheModelAreWhereFieldGeometrySaysTheyAre) {
   test::DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   const int ball = test::id_of(m.get(), mjOBJ_BODY, "ball");
-  const double points[][2] = {{0, 0}, {1900, 1200}, {-2000, 0.0}, {2350, 100}, {-1500, -1300}, {500, -200}};
+  const double points[][2] = {{0, 0},      {1900, 1200},   {-2000, 0.0},
+                              {2350, 100}, {-1500, -1300}, {500, -200}};
   int compared = 0;
   for (const auto& p : points) {
     ASSERT_TRUE(inside_field(p[0], p[1]));
@@ -67,8 +69,9 @@ TEST(FieldModel, WallsInTheModelAreWhereFieldGeometrySaysTheyAre) {
       const auto expected = ray_to_segments(p[0], p[1], std::cos(a), std::sin(a));
       ASSERT_TRUE(expected.has_value());
       ASSERT_GE(geom, 0);
-      EXPECT_NEAR(hit * 1000, *expected, 0.5) << "from " << p[0] << "," << p[1] << " at " << a * kDeg
-                                               << " deg, hit " << mj_id2name(m.get(), mjOBJ_GEOM, geom);
+      EXPECT_NEAR(hit * 1000, *expected, 0.5)
+          << "from " << p[0] << "," << p[1] << " at " << a * kDeg << " deg, hit "
+          << mj_id2name(m.get(), mjOBJ_GEOM, geom);
       EXPECT_EQ(std::string(mj_id2name(m.get(), mjOBJ_GEOM, geom)).rfind("wall_", 0), 0u);
       ++compared;
     }
@@ -77,7 +80,7 @@ TEST(FieldModel, WallsInTheModelAreWhereFieldGeometrySaysTheyAre) {
 }
 
 TEST(FieldGeometry, DistanceToNearestWallMatchesHandWorkedPoints) {
-  EXPECT_NEAR(distance_to_nearest_wall_mm(0, 0), 1450.0, 1e-9);            // the side walls
+  EXPECT_NEAR(distance_to_nearest_wall_mm(0, 0), 1450.0, 1e-9);  // the side walls
   EXPECT_NEAR(distance_to_nearest_wall_mm(2000, 0), std::hypot(200.0, 300.0), 1e-9);  // goal posts
   EXPECT_NEAR(distance_to_nearest_wall_mm(1900, 1200), 50.0 / std::sqrt(2.0), 1e-9);  // corner
   EXPECT_NEAR(distance_to_nearest_wall_mm(-1000, -1400), 50.0, 1e-9);
@@ -102,7 +105,8 @@ TEST(Scene, LoadsWithAStandInRobotAndKeepsTheSimulationSettings) {
   fs::create_directories(dir / "field");
   fs::create_directories(dir / "ers7");
   fs::copy_file(src / "scene.xml", dir / "scene.xml", fs::copy_options::overwrite_existing);
-  fs::copy_file(src / "field" / "field.xml", dir / "field" / "field.xml", fs::copy_options::overwrite_existing);
+  fs::copy_file(src / "field" / "field.xml", dir / "field" / "field.xml",
+                fs::copy_options::overwrite_existing);
   std::ofstream(dir / "ers7" / "ers7.xml")
       << "<mujoco model=\"stand_in\"><worldbody><body name=\"torso\" pos=\"0 0 0.2\"><freejoint/>"
          "<geom type=\"box\" size=\"0.1 0.06 0.04\" mass=\"1.6\"/><site name=\"camera\"/></body>"

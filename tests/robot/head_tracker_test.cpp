@@ -55,7 +55,8 @@ BallPercept seen_at(double t, double az, double el) {
 // shrinks by (1 - gain) each frame.
 TEST(HeadTracker, CentresABallInAnIdealHead) {
   const HeadTrackerSettings settings;
-  for (const auto& [az, el] : {std::pair{25.0, -10.0}, {-40.0, -50.0}, {5.0, 15.0}, {-70.0, -80.0}}) {
+  for (const auto& [az, el] :
+       {std::pair{25.0, -10.0}, {-40.0, -50.0}, {5.0, 15.0}, {-70.0, -80.0}}) {
     HeadTracker tracker(settings);
     HeadAngles head;
     for (int frame = 0; frame < 15; ++frame) {
@@ -114,7 +115,8 @@ TEST(HeadTracker, ScansInRowsWhenTheBallIsLost) {
       EXPECT_LT(moved, 0) << "the first sweep goes right, where the ball was";
       reached_limit = head.pan_deg <= -settings.scan_pan_limit_deg;
       // The first row is the one nearest the camera's pitch; at the end of the sweep, the next.
-      EXPECT_NEAR(head.tilt_deg + head.nod_deg, settings.scan_pitches_deg[reached_limit ? 1 : 0], 1e-9);
+      EXPECT_NEAR(head.tilt_deg + head.nod_deg, settings.scan_pitches_deg[reached_limit ? 1 : 0],
+                  1e-9);
     } else {
       if (!turned) {
         EXPECT_GT(moved, 0) << "the second sweep goes back left";

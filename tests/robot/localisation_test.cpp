@@ -71,7 +71,8 @@ TEST(Localisation, RejectsABodyIdOutsideTheModel) {
   test::RigScene s;
   Rng rng(Seed(1));
   EXPECT_THROW(Localisation(s.m.get(), 0, LocalisationNoise{}, rng), std::invalid_argument);
-  EXPECT_THROW(Localisation(s.m.get(), s.m->nbody, LocalisationNoise{}, rng), std::invalid_argument);
+  EXPECT_THROW(Localisation(s.m.get(), s.m->nbody, LocalisationNoise{}, rng),
+               std::invalid_argument);
 }
 
 }  // namespace

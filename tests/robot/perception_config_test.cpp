@@ -24,7 +24,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(PerceptionConfig, ShippedFileHoldsTheDocumentedDefaults) {
-  const auto c = load_perception_config(std::string(LAYLEARN_SOURCE_DIR) + "/configs/perception.yaml");
+  const auto c =
+      load_perception_config(std::string(LAYLEARN_SOURCE_DIR) + "/configs/perception.yaml");
   const PerceptionConfig d;
   EXPECT_EQ(c.camera.frame_rate_hz, d.camera.frame_rate_hz);
   EXPECT_EQ(c.camera.fov_horizontal_deg, 56.9);
@@ -70,11 +71,16 @@ TEST(PerceptionConfig, BadValuesNameTheFileKeyAndWhatWasExpected) {
   EXPECT_NE(e.find("size_noise"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
   EXPECT_NE(error_of("camera: {width_px: 20.5}\n").find("camera.width_px"), std::string::npos);
-  EXPECT_NE(error_of("localisation: {position_sd_mm: -1}\n").find("position_sd_mm"), std::string::npos);
-  EXPECT_NE(error_of("ball: {reference_point_mm: [1, 2, 3]}\n").find("reference_point_mm"), std::string::npos);
-  EXPECT_NE(error_of("head_tracker: {scan_pitches_deg: []}\n").find("scan_pitches_deg"), std::string::npos);
-  EXPECT_NE(error_of("head_tracker: {scan_pitches_deg: [-100]}\n").find("scan_pitches_deg[0]"), std::string::npos);
-  EXPECT_NE(error_of("ball: {pixel_quantisation: maybe}\n").find("pixel_quantisation"), std::string::npos);
+  EXPECT_NE(error_of("localisation: {position_sd_mm: -1}\n").find("position_sd_mm"),
+            std::string::npos);
+  EXPECT_NE(error_of("ball: {reference_point_mm: [1, 2, 3]}\n").find("reference_point_mm"),
+            std::string::npos);
+  EXPECT_NE(error_of("head_tracker: {scan_pitches_deg: []}\n").find("scan_pitches_deg"),
+            std::string::npos);
+  EXPECT_NE(error_of("head_tracker: {scan_pitches_deg: [-100]}\n").find("scan_pitches_deg[0]"),
+            std::string::npos);
+  EXPECT_NE(error_of("ball: {pixel_quantisation: maybe}\n").find("pixel_quantisation"),
+            std::string::npos);
   EXPECT_NE(error_of("ball: 3\n").find("ball"), std::string::npos);
   EXPECT_NE(error_of("sensors: {}\n").find("unknown key 'sensors'"), std::string::npos);
 }

@@ -171,7 +171,7 @@ TEST(Perception, BallBehindAWallIsNotSeenButOverItIs) {
   test::RigScene s;
   Rng rng(Seed(3));
   BallPerception p(s.m.get(), s.rig, s.ball, CameraSpec{}, no_misses(), rng);
-  s.ball_at(0.5, 1.7);  // outside the +y side wall
+  s.ball_at(0.5, 1.7);          // outside the +y side wall
   s.pose(0.5, 0.9, 0.0, 90.0);  // a low camera (about 85 mm up): the 100 mm wall hides the ball
   s.look_at_ball();
   EXPECT_EQ(p.visibility(s.d.get()), Visibility::occluded);
