@@ -17,7 +17,7 @@ ball:
   pixel_quantisation: true   # diameter rounded to whole pixels, centre to pixel centres
   bearing_noise_sd_deg: 1.0  # direction error of the blob centre, each image axis
   miss_probability: 0.02     # a visible ball is missed in a frame
-  min_diameter_px: 4         # smaller blobs are rejected: the ball is seen up to ~4.4 m
+  min_diameter_px: 4         # smaller blobs are rejected: the ball is seen up to 4.03 m
   persist_frames: 4          # the last estimate stays valid 4 frames (133 ms) after a loss
   reference_point_mm: [67.5, 0]  # BallAngle/BallDistance origin in the body frame: the neck base
 

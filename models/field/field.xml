@@ -50,8 +50,9 @@
 
   <worldbody>
     <!-- The carpet. A plane collides everywhere (goal floors included); its drawn size is the
-         playing area. Friction: rubber paws on low-pile carpet; the ball has contact priority
-         and brings its own friction and rolling resistance (see the ball below). -->
+         playing area. Friction 1.0: rubber paws on low-pile carpet (MuJoCo uses the larger of
+         the two geoms' values, so this is the least any paw gets); the ball brings its own
+         rolling resistance (see the ball below). -->
     <geom name="carpet" type="plane" size="2.2 1.45 0.1" material="field_carpet"
           friction="1.0 0.005 0.0001" condim="3"/>
     <geom name="surround" type="plane" pos="0 0 -0.002" size="3.2 2.4 0.1"
@@ -134,11 +135,13 @@
     </body>
 
     <!-- The ball: orange plastic, radius 0.042 m, 0.05 kg (mass unverified), a thin hollow
-         shell so I = 2/3 m r^2 = 5.88e-5 kg m^2. priority="1" makes every ball contact (carpet,
-         walls, robot) use the ball's condim 6, friction and bounce: sliding 0.6, torsional
-         0.0005 m, rolling 0.004 m (rolling deceleration 0.6 g mu_r / r = 0.56 m/s^2, measured
-         in tests/robot/ball_world_test.cpp). solref 0.01 s / damping ratio 0.3 gives a plastic
-         ball's bounce (restitution about 0.4-0.5 off a wall, measured likewise). -->
+         shell so I = 2/3 m r^2 = 5.88e-5 kg m^2. MuJoCo takes the larger of two geoms' friction
+         values and condim, and averages their solref, so condim 6 here gives every ball contact
+         rolling resistance: 4 mm against the carpet (rolling deceleration 0.6 g mu_r / r =
+         0.56 m/s^2), sliding 1.0 on the carpet (the carpet's), 0.3 on the walls. solref
+         0.01 s / damping ratio 0.2 on the ball and the walls makes wall bounces lively
+         (restitution about 0.4-0.5); against the critically damped carpet the mix (0.015 s,
+         0.6) absorbs a drop (restitution about 0.2). Measured: tests/robot/ball_world_test.cpp. -->
     <body name="ball" pos="0 0 0.042">
       <freejoint name="ball_root"/>
       <inertial pos="0 0 0" mass="0.05" diaginertia="5.88e-5 5.88e-5 5.88e-5"/>

@@ -5,10 +5,10 @@
   <compiler angle="degree" autolimits="true"/>
   <option timestep="0.002" cone="elliptic" integrator="Euler"/>
   <visual>
-    <global offwidth="1280" offheight="960" azimuth="90" elevation="-50"/>
+    <global offwidth="1280" offheight="960" azimuth="120" elevation="-35"/>
     <quality shadowsize="4096"/>
     <headlight ambient="0.4 0.4 0.4" diffuse="0.6 0.6 0.6" specular="0.1 0.1 0.1"/>
   </visual>
-  <statistic center="0 0 0" extent="2.8"/>
+  <statistic center="0 0 0" extent="3.5"/>
   <include file="field.xml"/>
 </mujoco>

@@ -30,7 +30,7 @@ struct PerceptionNoise {
   bool pixel_quantisation = true;     // diameter and centre rounded to whole pixels
   double bearing_noise_sd_deg = 1.0;  // sd of the ball centre's direction, each image axis
   double miss_probability = 0.02;     // a visible ball is missed in a frame (segmentation failure)
-  double min_diameter_px = 4.0;       // smaller blobs are rejected: sets the range (~4.4 m)
+  double min_diameter_px = 4.0;       // smaller blobs are rejected: sets the range (4.03 m)
   int persist_frames = 4;             // frames the last estimate stays valid after a loss
   // BallDistance and BallAngle are measured from this point of the body frame (mm), projected
   // on the ground: the base of the neck, at the top front of the chest.
