@@ -82,8 +82,10 @@ TEST(Ball, RolledBallDeceleratesAtTheRollingResistanceRateAndStops) {
   const double n = static_cast<double>(samples.size());
   const double slope = (n * stv - st * sv) / (n * stt - st * st);
   EXPECT_NEAR(-slope, expected, 0.05 * expected);
-  std::printf("[ measured ] rolling deceleration %.3f m/s^2 (expected %.3f), stopped after %.2f s, %.3f m\n",
-              -slope, expected, stop_time, s.x() - x0);
+  std::printf(
+      "[ measured ] rolling deceleration %.3f m/s^2 (expected %.3f), stopped after %.2f s, %.3f "
+      "m\n",
+      -slope, expected, stop_time, s.x() - x0);
   // Stops: v0 / a = 1.8 s of steady deceleration, then the last centimetres creep out over about
   // half a second (the soft contact makes the rolling friction viscous near zero speed).
   ASSERT_GT(stop_time, 0);
@@ -157,7 +159,8 @@ TEST(Ball, NeverLeavesTheField) {
     }
   }
   EXPECT_EQ(runs, 5 * 16 * 3);
-  std::printf("[ measured ] highest ball centre over %d hard rolls: %.0f mm\n", runs, max_hop * 1000);
+  std::printf("[ measured ] highest ball centre over %d hard rolls: %.0f mm\n", runs,
+              max_hop * 1000);
 }
 
 }  // namespace
