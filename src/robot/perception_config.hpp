@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/config_node.hpp"
+#include "core/rng.hpp"
+#include "core/seed.hpp"
 
 namespace laylearn {
 
@@ -61,5 +63,10 @@ struct PerceptionConfig {
 // checked: unknown keys, wrong types and values out of range are InputErrors naming the key.
 PerceptionConfig read_perception_config(const ConfigNode& root);
 PerceptionConfig load_perception_config(const std::string& path);
+
+// The random streams of the senses, each a child of the trial's seed, so that drawing more from
+// one (say, an extra localisation estimate) never shifts the other's draws.
+inline Rng ball_perception_rng(Seed trial) { return Rng(trial.child("ball_perception")); }
+inline Rng localisation_rng(Seed trial) { return Rng(trial.child("localisation")); }
 
 }  // namespace laylearn

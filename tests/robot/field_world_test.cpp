@@ -97,7 +97,8 @@ TEST(FieldGeometry, InsideFieldExcludesCornersAndIncludesGoals) {
 }
 
 // models/scene.xml needs the robot file (branch `robot`); its own settings are checked here
-// with a stand-in robot written to a temporary copy of models/.
+// with a stand-in robot written to a temporary copy of models/. The stand-in has its own
+// defaults and assets, as the real one will, to show that the fragments combine.
 TEST(Scene, LoadsWithAStandInRobotAndKeepsTheSimulationSettings) {
   namespace fs = std::filesystem;
   const fs::path src = fs::path(LAYLEARN_SOURCE_DIR) / "models";
@@ -108,8 +109,11 @@ TEST(Scene, LoadsWithAStandInRobotAndKeepsTheSimulationSettings) {
   fs::copy_file(src / "field" / "field.xml", dir / "field" / "field.xml",
                 fs::copy_options::overwrite_existing);
   std::ofstream(dir / "ers7" / "ers7.xml")
-      << "<mujoco model=\"stand_in\"><worldbody><body name=\"torso\" pos=\"0 0 0.2\"><freejoint/>"
-         "<geom type=\"box\" size=\"0.1 0.06 0.04\" mass=\"1.6\"/><site name=\"camera\"/></body>"
+      << "<mujoco model=\"stand_in\"><default><default class=\"ers7_leg\"><geom type=\"capsule\" "
+         "size=\"0.01 0.02\"/></default></default><asset><material name=\"ers7_white\"/></asset>"
+         "<worldbody><body name=\"torso\" pos=\"0 0 0.2\"><freejoint/>"
+         "<geom type=\"box\" size=\"0.1 0.06 0.04\" mass=\"1.6\"/>"
+         "<geom class=\"ers7_leg\" material=\"ers7_white\"/><site name=\"camera\"/></body>"
          "</worldbody></mujoco>";
   char error[1000] = "";
   mjModel* m = mj_loadXML((dir / "scene.xml").c_str(), nullptr, error, sizeof error);

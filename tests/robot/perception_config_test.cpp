@@ -85,5 +85,15 @@ TEST(PerceptionConfig, BadValuesNameTheFileKeyAndWhatWasExpected) {
   EXPECT_NE(error_of("sensors: {}\n").find("unknown key 'sensors'"), std::string::npos);
 }
 
+TEST(PerceptionConfig, EachSenseHasItsOwnStreamFromTheTrialSeed) {
+  const Seed trial = Seed(2004).child("acquisition").child(3);
+  Rng a = ball_perception_rng(trial), b = ball_perception_rng(trial);
+  EXPECT_EQ(a.next_u64(), b.next_u64());
+  Rng ball = ball_perception_rng(trial), loc = localisation_rng(trial);
+  EXPECT_NE(ball.next_u64(), loc.next_u64());
+  Rng other = ball_perception_rng(Seed(2004).child("acquisition").child(4));
+  EXPECT_NE(ball_perception_rng(trial).next_u64(), other.next_u64());
+}
+
 }  // namespace
 }  // namespace laylearn
