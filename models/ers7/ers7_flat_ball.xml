@@ -13,7 +13,7 @@
     <light name="sun" pos="0 0 3" dir="0 0 -1" directional="true"/>
     <geom name="carpet" type="plane" size="3 3 0.1" material="carpet" friction="1.0 0.005 0.0001"/>
     <body name="ball" pos="1 0 0.042">
-      <freejoint name="ball"/>
+      <freejoint name="ball_root"/>
       <inertial pos="0 0 0" mass="0.05" diaginertia="5.88e-5 5.88e-5 5.88e-5"/>
       <geom name="ball" type="sphere" size="0.042" rgba="1 0.45 0 1" friction="0.8 0.005 0.0005"
             condim="6" solref="0.005 1"/>

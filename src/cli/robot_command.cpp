@@ -112,7 +112,9 @@ void stand(const std::string& scene, double seconds, std::uint64_t seed, bool js
   Rng rng(Seed(seed).child("robot stand"));
   JointAngles stance = default_stance();
   for (std::size_t i = 0; i < 3 * kNumLegs; ++i) stance.deg[i] += rng.uniform(-2, 2);
-  robot.reset(rng.uniform(-200, 200), rng.uniform(-200, 200), rng.uniform(-180, 180), stance);
+  // On the field the ball is parked in a corner, well away from the robot.
+  robot.reset(rng.uniform(-200, 200), rng.uniform(-200, 200), rng.uniform(-180, 180), stance, 1500,
+              1000);
   bool fell = false;
   double zmin = robot.torso_pose().z_mm, zmax = zmin;
   const auto frames = static_cast<long>(std::lround(seconds / RobotModel::kFrameSeconds));

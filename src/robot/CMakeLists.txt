@@ -1,10 +1,17 @@
 add_library(laylearn_robot
+  # the body: model, joints, kinematics, servos
   joints.cpp
   kinematics.cpp
   model.cpp
   mujoco_fk.cpp
   robot.cpp
-  servo.cpp)
+  servo.cpp
+  # the senses and the field
+  field_geometry.cpp
+  head_tracker.cpp
+  localisation.cpp
+  perception.cpp
+  perception_config.cpp)
 target_include_directories(laylearn_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(laylearn_robot
   PUBLIC laylearn_core mujoco::mujoco

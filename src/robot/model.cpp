@@ -28,6 +28,10 @@ std::string models_dir() {
 }
 
 std::string default_scene_path() {
+  return (std::filesystem::path(models_dir()) / "scene.xml").string();
+}
+
+std::string flat_scene_path() {
   return (std::filesystem::path(models_dir()) / "ers7" / "ers7_flat.xml").string();
 }
 
@@ -64,6 +68,14 @@ RobotModel::RobotModel(mjModel* m, std::string path) : m_(m), path_(std::move(pa
     chin_ = need(m_, mjOBJ_GEOM, "chin", path_, "geom");
     camera_site_ = need(m_, mjOBJ_SITE, "camera", path_, "site");
     camera_ = need(m_, mjOBJ_CAMERA, "head_camera", path_, "camera");
+    ball_body_ = mj_name2id(m_, mjOBJ_BODY, "ball");
+    if (ball_body_ >= 0) {
+      const int j = mj_name2id(m_, mjOBJ_JOINT, "ball_root");
+      if (j < 0 || m_->jnt_type[j] != mjJNT_FREE || m_->jnt_bodyid[j] != ball_body_)
+        throw InputError(path_ + ": expected the body 'ball' to have a free joint 'ball_root', found none");
+      ball_qpos_ = m_->jnt_qposadr[j];
+      ball_dof_ = m_->jnt_dofadr[j];
+    }
     const double steps = kFrameSeconds / m_->opt.timestep;
     substeps_ = static_cast<int>(std::lround(steps));
     if (substeps_ < 1 || std::abs(steps - substeps_) > 1e-9)

@@ -13,7 +13,8 @@ namespace laylearn {
 
 // models/ers7/ers7_flat.xml under $LAYLEARN_DATA_DIR/models if that is set, else under the
 // source tree the program was built from.
-std::string default_scene_path();
+std::string default_scene_path();  // models/scene.xml: the 2004 field, the ball and one ERS-7
+std::string flat_scene_path();     // models/ers7/ers7_flat.xml: the robot alone on a carpet plane
 // The models/ directory those paths are resolved in.
 std::string models_dir();
 
@@ -41,6 +42,11 @@ class RobotModel {
   int chin_geom() const { return chin_; }
   int camera_site() const { return camera_site_; }
   int camera_id() const { return camera_; }
+  // The ball (body `ball` with free joint `ball_root`), if the scene has one; -1 otherwise.
+  bool has_ball() const { return ball_body_ >= 0; }
+  int ball_body() const { return ball_body_; }
+  int ball_qpos_adr() const { return ball_qpos_; }
+  int ball_dof_adr() const { return ball_dof_; }
   // True for geoms on the robot (the torso's subtree).
   bool is_robot_geom(int geom) const;
   double total_mass_kg() const;                     // the robot's bodies only
@@ -55,7 +61,7 @@ class RobotModel {
   std::array<int, kNumJoints> joint_{}, qpos_{}, dof_{}, actuator_{};
   std::array<int, kNumLegs> foot_{};
   int torso_ = -1, head_ = -1, root_qpos_ = -1, root_dof_ = -1, chin_ = -1, camera_site_ = -1,
-      camera_ = -1, substeps_ = 0;
+      camera_ = -1, substeps_ = 0, ball_body_ = -1, ball_qpos_ = -1, ball_dof_ = -1;
 };
 
 }  // namespace laylearn

@@ -57,6 +57,38 @@ Robot::~Robot() { mj_deleteData(d_); }
 
 void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngles& stance) {
   const mjModel* m = model_->model();
+  if (model_->has_ball()) {
+    const mjtNum* home = m->qpos0 + model_->ball_qpos_adr();
+    reset(x_mm, y_mm, heading_deg, stance, home[0] * 1000, home[1] * 1000);
+  } else {
+    reset(x_mm, y_mm, heading_deg, stance, 0, 0);
+  }
+}
+
+void Robot::place_ball(double x_mm, double y_mm) {
+  if (!model_->has_ball()) throw std::logic_error("the scene " + model_->path() + " has no ball");
+  const mjModel* m = model_->model();
+  mjtNum* q = d_->qpos + model_->ball_qpos_adr();
+  const double radius_m = m->geom_size[3 * m->body_geomadr[model_->ball_body()]];
+  q[0] = x_mm / 1000;
+  q[1] = y_mm / 1000;
+  q[2] = radius_m;
+  q[3] = 1;
+  q[4] = q[5] = q[6] = 0;
+  for (int k = 0; k < 6; ++k) d_->qvel[model_->ball_dof_adr() + k] = 0;
+  mj_forward(m, d_);
+}
+
+Robot::BallState Robot::ball() const {
+  if (!model_->has_ball()) throw std::logic_error("the scene " + model_->path() + " has no ball");
+  const mjtNum* q = d_->qpos + model_->ball_qpos_adr();
+  const mjtNum* v = d_->qvel + model_->ball_dof_adr();
+  return {q[0] * 1000, q[1] * 1000, q[2] * 1000, v[0] * 1000, v[1] * 1000};
+}
+
+void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngles& stance,
+                  double ball_x_mm, double ball_y_mm) {
+  const mjModel* m = model_->model();
   mj_resetData(m, d_);
   servos_.reset(stance);
   const JointAngles& pose = servos_.targets();
@@ -97,6 +129,7 @@ void Robot::reset(double x_mm, double y_mm, double heading_deg, const JointAngle
       lowest = std::min(lowest, lowest_point_z(m, d_, g));
   root[2] = -lowest;
   mj_forward(m, d_);
+  if (model_->has_ball()) place_ball(ball_x_mm, ball_y_mm);
 
   apply_commands();
   const auto settle_frames =

@@ -60,6 +60,18 @@ class Robot {
   // (z = 0) and lowered onto it, then it settles for options.settle_s with the servos holding
   // the stance. Afterwards time_s() is 0 and the targets are the stance.
   void reset(double x_mm, double y_mm, double heading_deg, const JointAngles& stance);
+  // The same, with the scene's ball (if it has one) placed at rest at (ball_x, ball_y) before
+  // the robot settles, so robot and ball never start inside each other.
+  void reset(double x_mm, double y_mm, double heading_deg, const JointAngles& stance,
+             double ball_x_mm, double ball_y_mm);
+
+  // The ball, for scenes that have one (RobotModel::has_ball()); std::logic_error otherwise.
+  // place_ball puts it at rest on the floor at (x, y).
+  void place_ball(double x_mm, double y_mm);
+  struct BallState {
+    double x_mm = 0, y_mm = 0, z_mm = 0, vx_mm_s = 0, vy_mm_s = 0;
+  };
+  BallState ball() const;
 
   void set_targets_deg(const JointAngles& targets);
   void set_target_deg(JointId j, double deg);

@@ -43,13 +43,9 @@ TrapRun lower_head(bool with_ball) {
   Robot robot(ball_scene());
   robot.reset(0, 0, 0, crouch());
   const mjModel* m = robot.model();
-  mjData* d = robot.data();
-  const int adr = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "ball")];
+  const mjData* d = robot.data();
   const TorsoPose p = robot.torso_pose();
-  d->qpos[adr] = with_ball ? (p.x_mm + 100 + 42 + 3) / 1000 : 2.0;
-  d->qpos[adr + 1] = 0;
-  d->qpos[adr + 2] = 0.042;
-  mj_forward(m, d);
+  robot.place_ball(with_ball ? p.x_mm + 100 + 42 + 3 : 2000.0, 0);
   robot.set_targets_deg({{JointId::neck_tilt, -75}, {JointId::head_nod, 15}});
   double prev = 0;
   for (int f = 0; f < 250; ++f) {

@@ -10,7 +10,7 @@ namespace laylearn {
 namespace {
 
 std::shared_ptr<const RobotModel> scene() {
-  static const auto m = RobotModel::load(default_scene_path());
+  static const auto m = RobotModel::load(flat_scene_path());
   return m;
 }
 

@@ -17,7 +17,7 @@ namespace {
 constexpr double kRad = std::numbers::pi / 180.0;
 
 std::shared_ptr<const RobotModel> scene() {
-  static const auto m = RobotModel::load(default_scene_path());
+  static const auto m = RobotModel::load(flat_scene_path());
   return m;
 }
 
@@ -95,7 +95,8 @@ TEST(RobotModel, MissingOrBrokenScenesAreInputErrors) {
 
 TEST(RobotModel, DataDirEnvironmentVariableRelocatesTheModels) {
   ::setenv("LAYLEARN_DATA_DIR", "/somewhere/else", 1);
-  EXPECT_EQ(default_scene_path(), "/somewhere/else/models/ers7/ers7_flat.xml");
+  EXPECT_EQ(default_scene_path(), "/somewhere/else/models/scene.xml");
+  EXPECT_EQ(flat_scene_path(), "/somewhere/else/models/ers7/ers7_flat.xml");
   ::unsetenv("LAYLEARN_DATA_DIR");
   EXPECT_TRUE(std::filesystem::exists(default_scene_path()));
 }

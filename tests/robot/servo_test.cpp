@@ -39,7 +39,7 @@ TEST(ServoBank, SpeedLimitsAreTheFactsFigures) {
 }
 
 TEST(Servos, SimulatedJointsFollowWithinTheSpeedLimits) {
-  static const auto model = RobotModel::load(default_scene_path());
+  static const auto model = RobotModel::load(flat_scene_path());
   Robot robot(model);
   robot.reset(0, 0, 0, default_stance());
   // Swing the head and lift a hind leg: a big step in several targets at once. (A front leg

@@ -21,7 +21,7 @@ struct TrotResult {
 };
 
 TrotResult trot(double stride_mm, double seconds) {
-  static const auto model = RobotModel::load(default_scene_path());
+  static const auto model = RobotModel::load(flat_scene_path());
   constexpr double kPeriod = 0.5, kLift = 20;
   const auto targets = [&](double t) {
     JointAngles a = default_stance();
