@@ -6,6 +6,10 @@ add_library(laylearn_robot
   mujoco_fk.cpp
   robot.cpp
   servo.cpp
+  # the walk
+  gait_params.cpp
+  locus.cpp
+  walk_engine.cpp
   # the senses and the field
   field_geometry.cpp
   head_tracker.cpp
