@@ -1,7 +1,8 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.hpp @ONLY)
 add_executable(laylearn
   main.cpp
+  learn_command.cpp
   version_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(laylearn PRIVATE laylearn_core CLI11::CLI11 laylearn_warnings)
+target_link_libraries(laylearn PRIVATE laylearn_core laylearn_layered CLI11::CLI11 laylearn_warnings)
 target_compile_definitions(laylearn PRIVATE LAYLEARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

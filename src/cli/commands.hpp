@@ -6,5 +6,6 @@
 namespace laylearn::cli {
 
 void add_version_command(CLI::App& app);
+void add_learn_command(CLI::App& app);
 
 }  // namespace laylearn::cli

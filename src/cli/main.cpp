@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{"laylearn: layered learning of robot skills (Fidelman & Stone 2004) on a simulated Sony Aibo ERS-7"};
   app.require_subcommand(1);
   laylearn::cli::add_version_command(app);
+  laylearn::cli::add_learn_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,8 +1,10 @@
 add_library(laylearn_core
+  atomic_file.cpp
   config_node.cpp
   errors.cpp
   format.cpp
   parameter_space.cpp
+  policy_file.cpp
   rng.cpp
   seed.cpp
   task.cpp)

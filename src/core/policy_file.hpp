@@ -1,0 +1,31 @@
+// The policy-file format (docs/policy-file.md): what a learning run leaves in result.yaml and what
+// `--policy FILE` and `--gait FILE` read. A YAML map with a required `policy: {name: value}` (every
+// parameter of the space, nothing else, inside the bounds) and optional informative keys.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "core/parameter_space.hpp"
+
+namespace laylearn {
+
+// One informative key written after `policy` (task, score, score_unit, trials, ...).
+using PolicyFileValue = std::variant<std::string, std::int64_t, double>;
+using PolicyFileField = std::pair<std::string, PolicyFileValue>;
+
+// Throws InputError naming the file, the key and line, what was expected and what was found.
+Policy read_policy_file(const std::string& path, const ParameterSpace& space);
+
+// The file's text. Numbers are written in the shortest form that reads back as the same double.
+std::string format_policy_file(const ParameterSpace& space, const Policy& policy,
+                               const std::vector<PolicyFileField>& info);
+// Writes format_policy_file(...) atomically (core/atomic_file.hpp).
+void write_policy_file(const std::filesystem::path& path, const ParameterSpace& space,
+                       const Policy& policy, const std::vector<PolicyFileField>& info);
+
+}  // namespace laylearn

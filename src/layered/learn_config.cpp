@@ -1,0 +1,144 @@
+#include "layered/learn_config.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <set>
+
+#include "core/format.hpp"
+
+namespace laylearn {
+namespace {
+
+int bounded_int(const ConfigNode& node, std::int64_t lo, std::int64_t hi) {
+  const std::int64_t v = node.as_int();
+  if (v < lo || v > hi) {
+    node.fail("a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
+ParameterSpace read_space(const ConfigNode& root, const std::filesystem::path& dir) {
+  const auto inline_space = root.get("space");
+  const auto space_file = root.get("space_file");
+  if (inline_space && space_file) {
+    space_file->fail("either space or space_file, not both", "both");
+  }
+  if (inline_space) return ParameterSpace::from_config(*inline_space);
+  if (!space_file) root.fail("a key 'space' (a list of dimensions) or 'space_file'", "neither");
+  std::filesystem::path p = space_file->as_string();
+  if (p.is_relative()) p = dir / p;
+  return ParameterSpace::from_config(ConfigNode::load_file(p.string()));
+}
+
+YAML::Node scalar(const std::string& s) { return YAML::Node(s); }
+
+YAML::Node json_scalar(const nlohmann::json& v) {
+  if (v.is_string()) return scalar(v.get<std::string>());
+  if (v.is_boolean()) return scalar(v.get<bool>() ? "true" : "false");
+  if (v.is_number_integer()) return scalar(std::to_string(v.get<std::int64_t>()));
+  if (v.is_number()) return scalar(fmt_num(v.get<double>()));
+  return scalar(v.dump());
+}
+
+std::string diff(const YAML::Node& a, const YAML::Node& b, const std::string& path) {
+  const std::string here = path.empty() ? "(the whole config)" : path;
+  if (a.Type() != b.Type()) return here;
+  if (a.IsScalar()) return a.Scalar() == b.Scalar() ? "" : here;
+  if (a.IsSequence()) {
+    if (a.size() != b.size()) return here;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      std::string d = diff(a[i], b[i], path + "[" + std::to_string(i) + "]");
+      if (!d.empty()) return d;
+    }
+    return "";
+  }
+  if (a.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& kv : a) keys.insert(kv.first.Scalar());
+    for (const auto& kv : b) keys.insert(kv.first.Scalar());
+    for (const std::string& k : keys) {
+      if (path.empty() && k == "robots") continue;
+      const std::string sub = path.empty() ? k : path + "." + k;
+      if (!a[k].IsDefined() || !b[k].IsDefined()) return sub;
+      std::string d = diff(a[k], b[k], sub);
+      if (!d.empty()) return d;
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+LearnConfig read_learn_config(const std::filesystem::path& file) {
+  const ConfigNode root = ConfigNode::load_file(file.string());
+  root.check_keys({"layer", "seed", "robots", "task", "space", "space_file", "learner",
+                   "trials_per_policy", "budget", "final_trials"});
+  LearnConfig c{file, "", 1, 1, root.at("task"), ParameterSpace(), root.at("learner"), 1, {}, 1};
+  c.task.expect_map();
+  c.learner.expect_map();
+  c.space = read_space(root, c.dir());
+  c.layer = root.get_string("layer", c.task.at("name").as_string());
+  if (c.layer.empty()) root.at("layer").fail("a non-empty layer name");
+  if (auto s = root.get("seed")) {
+    const std::int64_t v = s->as_int();
+    if (v < 0) s->fail("a whole number >= 0");
+    c.seed = static_cast<std::uint64_t>(v);
+  }
+  if (auto r = root.get("robots")) c.robots = bounded_int(*r, 1, 1024);
+  c.trials_per_policy = bounded_int(root.at("trials_per_policy"), 1, 1000000);
+  const ConfigNode budget = root.at("budget");
+  budget.check_keys({"iterations", "trials"});
+  if (auto it = budget.get("iterations")) c.budget.iterations = bounded_int(*it, 1, 1000000000);
+  if (auto tr = budget.get("trials")) c.budget.trials = bounded_int(*tr, 1, 2000000000);
+  if (!c.budget.iterations && !c.budget.trials) {
+    budget.fail("a map with 'iterations', 'trials' or both", "neither");
+  }
+  c.final_trials = c.trials_per_policy;
+  if (auto f = root.get("final_trials")) c.final_trials = bounded_int(*f, 1, 1000000);
+  return c;
+}
+
+YAML::Node resolved_config(const LearnConfig& c, const nlohmann::json& learner_settings) {
+  YAML::Node out(YAML::NodeType::Map);
+  out["layer"] = scalar(c.layer);
+  out["seed"] = scalar(std::to_string(c.seed));
+  out["robots"] = scalar(std::to_string(c.robots));
+  out["task"] = YAML::Clone(c.task.yaml());
+  YAML::Node space(YAML::NodeType::Sequence);
+  for (const Dimension& d : c.space.dimensions()) {
+    YAML::Node dim(YAML::NodeType::Map);
+    dim["name"] = scalar(d.name);
+    dim["unit"] = scalar(d.unit);
+    dim["initial"] = scalar(fmt_num(d.initial));
+    dim["increment"] = scalar(fmt_num(d.increment));
+    dim["lower"] = scalar(fmt_num(d.lower));
+    dim["upper"] = scalar(fmt_num(d.upper));
+    dim.SetStyle(YAML::EmitterStyle::Flow);
+    space.push_back(dim);
+  }
+  out["space"] = space;
+  YAML::Node learner = YAML::Clone(c.learner.yaml());
+  for (const auto& [key, value] : learner_settings.items()) {
+    if (!learner[key].IsDefined()) learner[key] = json_scalar(value);
+  }
+  out["learner"] = learner;
+  out["trials_per_policy"] = scalar(std::to_string(c.trials_per_policy));
+  YAML::Node budget(YAML::NodeType::Map);
+  if (c.budget.iterations) budget["iterations"] = scalar(std::to_string(*c.budget.iterations));
+  if (c.budget.trials) budget["trials"] = scalar(std::to_string(*c.budget.trials));
+  out["budget"] = budget;
+  out["final_trials"] = scalar(std::to_string(c.final_trials));
+  return out;
+}
+
+std::string to_yaml_text(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << node;
+  return std::string(e.c_str()) + "\n";
+}
+
+std::string first_config_difference(const YAML::Node& a, const YAML::Node& b) {
+  return diff(a, b, "");
+}
+
+}  // namespace laylearn

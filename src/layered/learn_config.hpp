@@ -1,0 +1,48 @@
+// The learn config (docs/configs.md): one layer's task, space, learner, trials and budget.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/config_node.hpp"
+#include "core/parameter_space.hpp"
+
+namespace laylearn {
+
+struct LearnBudget {
+  std::optional<std::int64_t> iterations;  // stop after this many iterations
+  std::optional<std::int64_t> trials;      // never start an iteration that would pass this
+};
+
+struct LearnConfig {
+  std::filesystem::path file;  // the config file as given
+  std::string layer;           // default: the task's name
+  std::uint64_t seed = 1;
+  int robots = 1;
+  ConfigNode task;  // name and the task's settings
+  ParameterSpace space;
+  ConfigNode learner;  // name and the learner's settings
+  int trials_per_policy = 1;
+  LearnBudget budget;
+  int final_trials = 1;  // default: trials_per_policy
+
+  std::filesystem::path dir() const { return file.parent_path(); }
+};
+
+// Reads and checks a learn config; every problem is an InputError naming file, key and line.
+LearnConfig read_learn_config(const std::filesystem::path& file);
+
+// The config with every default filled in and the space inline: what config.yaml of a run holds.
+// `learner_settings` (Learner::settings()) supplies the learner's defaults.
+YAML::Node resolved_config(const LearnConfig& config, const nlohmann::json& learner_settings);
+std::string to_yaml_text(const YAML::Node& node);
+
+// The key path of the first difference between two configs ("" when they are the same), not
+// counting `robots`, which does not change any result.
+std::string first_config_difference(const YAML::Node& a, const YAML::Node& b);
+
+}  // namespace laylearn

@@ -1,0 +1,217 @@
+#include "layered/learning_run.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/format.hpp"
+#include "core/policy_file.hpp"
+#include "core/seed.hpp"
+#include "eval/evaluator.hpp"
+#include "layered/checkpoint.hpp"
+#include "layered/jsonl_log.hpp"
+#include "layered/learn_config.hpp"
+#include "layered/run_directory.hpp"
+#include "learn/registry.hpp"
+#include "tasks/task_registry.hpp"
+
+namespace laylearn {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+ojson named(const ParameterSpace& space, const Policy& p) {
+  ojson j = ojson::object();
+  for (std::size_t i = 0; i < space.size(); ++i) j[space[i].name] = p[static_cast<Eigen::Index>(i)];
+  return j;
+}
+
+// Objects keyed by parameter names are logged in the space's order, the rest as they are.
+ojson in_space_order(const ParameterSpace& space, const nlohmann::json& v) {
+  ojson plain = ojson::parse(v.dump());
+  if (!v.is_object()) return plain;
+  ojson out = ojson::object();
+  for (const auto& name : space.names()) {
+    if (v.contains(name)) out[name] = plain[name];
+  }
+  for (const auto& [key, value] : plain.items()) {
+    if (!out.contains(key)) out[key] = value;
+  }
+  return out;
+}
+
+ojson outcome_json(const TrialOutcome& t) {
+  return {{"value", t.value}, {"robot_seconds", t.robot_seconds}, {"detail", ojson::parse(t.detail.dump())}};
+}
+
+std::string trial_line(const ojson& iteration, std::size_t policy, int trial, const TrialOutcome& t) {
+  ojson j = {{"iteration", iteration}, {"policy", policy}, {"trial", trial}};
+  const ojson outcome = outcome_json(t);
+  for (const auto& [k, v] : outcome.items()) j[k] = v;
+  return j.dump();
+}
+
+// Everything needed to recompute the update from the log alone (docs/run-directory.md).
+ojson iteration_record(std::int64_t i, const Learner& learner, const ParameterSpace& space,
+                       const Policy& base, std::span<const Candidate> batch,
+                       std::span<const EvalResult> results) {
+  ojson r = {{"iteration", i}, {"learner", learner.name()}, {"base", named(space, base)},
+             {"increments", in_space_order(space, space.increments_json())},
+             {"bounds", in_space_order(space, space.bounds_json())}};
+  const ojson settings = ojson::parse(learner.settings().dump());
+  for (const auto& [k, v] : settings.items()) r[k] = v;
+  ojson policies = ojson::array();
+  for (std::size_t p = 0; p < batch.size(); ++p) {
+    ojson entry = {{"values", named(space, batch[p].values)}};
+    for (const auto& [k, v] : batch[p].annotations.items()) entry[k] = in_space_order(space, v);
+    entry["score"] = results[p].score;
+    ojson trials = ojson::array();
+    for (const TrialOutcome& t : results[p].trials) trials.push_back(outcome_json(t));
+    entry["trials"] = trials;
+    policies.push_back(entry);
+  }
+  r["policies"] = policies;
+  r["next_base"] = named(space, learner.recommend());
+  return r;
+}
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string brief(double v) {
+  std::ostringstream s;
+  s << std::setprecision(4) << v;
+  return s.str();
+}
+
+void append_timing(JsonlLog& log, ojson j) { log.append(j.dump()); }
+
+}  // namespace
+
+LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
+  // Everything is read, built and checked before the output directory is touched.
+  LearnConfig config = read_learn_config(req.config);
+  if (req.seed) config.seed = *req.seed;
+  if (req.robots) {
+    if (*req.robots < 1) throw InputError("", "--robots", "a whole number >= 1", std::to_string(*req.robots));
+    config.robots = *req.robots;
+  }
+  const Seed layer_seed = Seed(config.seed).child(config.layer);
+  const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
+  const std::unique_ptr<Learner> learner = make_learner(config.learner, config.space, layer_seed.child("learner"));
+  const YAML::Node resolved = resolved_config(config, learner->settings());
+  const RunDirectory dir{req.out};
+
+  Checkpoint cp;
+  cp.layer = config.layer;
+  cp.learner = learner->name();
+  cp.learner_state = learner->state();
+  if (req.resume) {
+    cp = check_resumable_run(dir, resolved, config.layer, *learner);
+  } else {
+    check_new_run_directory(dir);
+  }
+  ThreadEvaluator evaluator(*task, config.robots);
+
+  if (req.resume) {
+    truncate_logs(dir, cp);
+  } else {
+    std::filesystem::create_directories(dir.root);
+    write_file_atomically(dir.config(), to_yaml_text(resolved));
+    write_checkpoint(dir.checkpoint(), cp);
+  }
+  JsonlLog iterations_log(dir.iterations());
+  JsonlLog trials_log(dir.trials());
+  JsonlLog timings_log(dir.timings());
+  if (req.resume) append_timing(timings_log, {{"resumed_after_iteration", cp.iterations}});
+
+  const Clock::time_point start = Clock::now();
+  const std::string limit = config.budget.iterations ? "/" + std::to_string(*config.budget.iterations) : "";
+  while (!(config.budget.iterations && cp.iterations >= *config.budget.iterations)) {
+    const std::int64_t i = cp.iterations;
+    const Policy base = learner->recommend();
+    const std::vector<Candidate> batch = learner->ask();
+    const auto needed = static_cast<std::int64_t>(batch.size()) * config.trials_per_policy;
+    if (config.budget.trials && cp.trials + needed > *config.budget.trials) {
+      if (i == 0) progress << "warning: the trial budget allows no iteration of " << needed << " trials\n";
+      break;
+    }
+    std::vector<EvalJob> jobs;
+    for (std::size_t p = 0; p < batch.size(); ++p) {
+      jobs.push_back({batch[p].values, config.trials_per_policy, layer_seed.child(static_cast<std::uint64_t>(i)).child(p)});
+    }
+    const Clock::time_point t0 = Clock::now();
+    const std::vector<EvalResult> results = evaluator.evaluate(
+        jobs, [&](std::size_t job, int trial, const TrialOutcome& o) { trials_log.append(trial_line(i, job, trial, o)); });
+    std::vector<Evaluated> told;
+    std::optional<double> base_score;
+    for (std::size_t p = 0; p < batch.size(); ++p) {
+      told.push_back({batch[p], results[p].score});
+      cp.robot_seconds += results[p].robot_seconds;
+      if (!cp.best_score || results[p].score > *cp.best_score) cp.best_score = results[p].score;
+      if (!base_score && batch[p].values == base) base_score = results[p].score;
+    }
+    learner->tell(told);
+    iterations_log.append(iteration_record(i, *learner, config.space, base, batch, results).dump());
+    iterations_log.sync();
+    trials_log.sync();
+    cp.iterations = i + 1;
+    cp.trials += needed;
+    cp.iterations_bytes = iterations_log.size();
+    cp.trials_bytes = trials_log.size();
+    cp.learner_state = learner->state();
+    write_checkpoint(dir.checkpoint(), cp);
+    append_timing(timings_log, {{"iteration", i}, {"wall_seconds", seconds_since(t0)}});
+    progress << "iteration " << i + 1 << limit << ": base score "
+             << (base_score ? brief(*base_score) : std::string("-")) << ", best so far " << brief(*cp.best_score)
+             << ", trials " << cp.trials << ", robot time " << fixed(cp.robot_seconds, 1) << " s, elapsed "
+             << fixed(seconds_since(start), 1) << " s" << std::endl;
+  }
+
+  // The recommendation's own estimate, from trials no learning decision has seen.
+  const Policy recommended = learner->recommend();
+  const EvalJob final_job{recommended, config.final_trials, layer_seed.child("final")};
+  const Clock::time_point t0 = Clock::now();
+  const EvalResult final_result = evaluator.evaluate(std::span(&final_job, 1), [&](std::size_t, int trial, const TrialOutcome& o) {
+    trials_log.append(trial_line("final", 0, trial, o));
+  })[0];
+  trials_log.sync();
+  append_timing(timings_log, {{"final", true}, {"wall_seconds", seconds_since(t0)}});
+
+  LearnSummary s{.result_file = dir.result(),
+                 .score = final_result.score,
+                 .score_unit = task->score_unit(),
+                 .iterations = cp.iterations,
+                 .trials = cp.trials + config.final_trials,
+                 .robot_seconds = cp.robot_seconds + final_result.robot_seconds};
+  write_policy_file(dir.result(), config.space, recommended,
+                    {{"task", task->name()},
+                     {"layer", config.layer},
+                     {"learner", learner->name()},
+                     {"score", s.score},
+                     {"score_unit", s.score_unit},
+                     {"final_trials", std::int64_t{config.final_trials}},
+                     {"iterations", s.iterations},
+                     {"trials", s.trials},
+                     {"robot_seconds", s.robot_seconds},
+                     {"seed", config.seed <= static_cast<std::uint64_t>(INT64_MAX)
+                                  ? PolicyFileValue(static_cast<std::int64_t>(config.seed))
+                                  : PolicyFileValue(std::to_string(config.seed))}});
+  return s;
+}
+
+}  // namespace laylearn

@@ -1,0 +1,35 @@
+// One layer's learning run: the bookkeeping written once around any learner (issue 2, item 7):
+// the iteration loop, the budget, the logs, checkpoints and resume, and the final result.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace laylearn {
+
+struct LearnRequest {
+  std::filesystem::path config;
+  std::filesystem::path out;
+  std::optional<std::uint64_t> seed;  // overrides the config's seed
+  std::optional<int> robots;          // overrides the config's robots
+  bool resume = false;
+};
+
+struct LearnSummary {
+  std::filesystem::path result_file;
+  double score = 0;  // the recommendation's score over the final trials
+  std::string score_unit;
+  std::int64_t iterations = 0;
+  std::int64_t trials = 0;  // every trial, the final evaluation's included
+  double robot_seconds = 0;
+};
+
+// Runs (or resumes) the learning run of `request`, writing progress lines to `progress`.
+// Bad input of any kind is an InputError thrown before the output directory is created or
+// changed. Files written: docs/run-directory.md.
+LearnSummary run_learning(const LearnRequest& request, std::ostream& progress);
+
+}  // namespace laylearn

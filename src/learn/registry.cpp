@@ -1,0 +1,66 @@
+#include "learn/registry.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include "core/format.hpp"
+#include "learn/policy_gradient.hpp"
+
+namespace laylearn {
+namespace {
+
+using Factory = std::unique_ptr<Learner> (*)(const ConfigNode&, const ParameterSpace&, Seed);
+
+// A new learner is one line here.
+const std::vector<std::pair<std::string, Factory>>& table() {
+  static const std::vector<std::pair<std::string, Factory>> t = {
+      {"policy_gradient", &make_policy_gradient},
+  };
+  return t;
+}
+
+}  // namespace
+
+std::vector<std::string> learner_names() {
+  std::vector<std::string> out;
+  for (const auto& [name, factory] : table()) out.push_back(name);
+  return out;
+}
+
+std::unique_ptr<Learner> make_learner(const ConfigNode& learner_node, const ParameterSpace& space,
+                                      Seed seed) {
+  learner_node.expect_map();
+  const ConfigNode name = learner_node.at("name");
+  const std::string n = name.as_string();
+  for (const auto& [key, factory] : table()) {
+    if (key == n) return factory(learner_node, space, seed);
+  }
+  name.fail("one of the learners {" + join(learner_names(), ", ") + "}");
+}
+
+std::unique_ptr<Learner> make_policy_gradient(const ConfigNode& node, const ParameterSpace& space,
+                                              Seed seed) {
+  node.check_keys({"name", "policies_per_iteration", "step_size", "include_base", "step_convention"});
+  PolicyGradientSettings s;
+  s.include_base = node.get_bool("include_base", s.include_base);
+  const std::int64_t minimum = s.include_base ? 3 : 2;
+  const std::int64_t t = node.get_int("policies_per_iteration", s.policies_per_iteration);
+  if (t < minimum || t > 100000) {
+    node.at("policies_per_iteration")
+        .fail(s.include_base ? "a whole number from 3 to 100000 (the base and at least two perturbations)"
+                             : "a whole number from 2 to 100000");
+  }
+  s.policies_per_iteration = static_cast<int>(t);
+  s.step_size = node.get_double("step_size", s.step_size);
+  if (!(s.step_size > 0)) node.at("step_size").fail("a number > 0");
+  if (auto c = node.get("step_convention")) {
+    try {
+      s.step_convention = step_convention_from_string(c->as_string());
+    } catch (const std::invalid_argument&) {
+      c->fail("per_increment or unit");
+    }
+  }
+  return std::make_unique<PolicyGradient>(space, s, seed);
+}
+
+}  // namespace laylearn

@@ -1,0 +1,25 @@
+// Learners by name: the `learner:` node of a config names one and holds its settings.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config_node.hpp"
+#include "core/parameter_space.hpp"
+#include "core/seed.hpp"
+#include "learn/learner.hpp"
+
+namespace laylearn {
+
+// Builds the learner `learner_node.name` with the node's settings; `seed` is the learner's own
+// random stream. Unknown names, unknown keys and bad settings are InputErrors.
+std::unique_ptr<Learner> make_learner(const ConfigNode& learner_node, const ParameterSpace& space,
+                                      Seed seed);
+std::vector<std::string> learner_names();
+
+// The factories the registry lists (one per learner).
+std::unique_ptr<Learner> make_policy_gradient(const ConfigNode& node, const ParameterSpace& space,
+                                              Seed seed);
+
+}  // namespace laylearn

@@ -1,0 +1,2 @@
+add_library(laylearn_tasks benchmark_tasks.cpp task_registry.cpp)
+target_link_libraries(laylearn_tasks PUBLIC laylearn_core PRIVATE laylearn_warnings)
