@@ -1,0 +1,1 @@
+laylearn_add_tests(learn laylearn_learn)
