@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <thread>
 #include <vector>
 
 #include "core/parameter_space.hpp"
@@ -38,19 +39,32 @@ class Evaluator {
   virtual int robots() const = 0;
 };
 
-// R robots on R threads. Each robot is one Worker made once by the task and reused for every
-// batch; a robot takes the next unstarted job when it finishes one. An exception thrown by a
-// worker (or by on_trial) stops the other robots after their current job and is rethrown.
+// R robots on R threads. Each robot is one Worker, made by the task on the robot's own thread
+// when the evaluator is built; thread and worker live as long as the evaluator and run every
+// batch (a simulator or camera context may be bound to the thread that made it). A robot takes
+// the next unstarted job whenever it finishes one. An exception thrown by a worker (or by
+// on_trial) lets the other robots finish their current job, then stops them and is rethrown.
+// evaluate() runs one batch at a time: it is not to be called from two threads at once.
 class ThreadEvaluator final : public Evaluator {
  public:
-  ThreadEvaluator(const Task& task, int robots);  // robots >= 1
+  ThreadEvaluator(const Task& task, int robots);  // robots >= 1; rethrows make_worker's errors
+  ~ThreadEvaluator() override;
+  ThreadEvaluator(const ThreadEvaluator&) = delete;
+  ThreadEvaluator& operator=(const ThreadEvaluator&) = delete;
+
   std::vector<EvalResult> evaluate(std::span<const EvalJob> jobs,
                                    const JobTrialCallback& on_trial) override;
-  int robots() const override { return static_cast<int>(workers_.size()); }
+  int robots() const override { return robots_; }
 
  private:
+  struct Pool;
+  void robot_loop();
+  void stop_threads();
+
   const Task& task_;
-  std::vector<std::unique_ptr<Worker>> workers_;
+  int robots_;
+  std::unique_ptr<Pool> pool_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace laylearn

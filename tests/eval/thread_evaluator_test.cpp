@@ -19,9 +19,12 @@ class ProbeTask final : public Task {
   const ParameterSpace& space() const override { return space_; }
   std::string score_unit() const override { return "units"; }
   std::unique_ptr<Worker> make_worker() const override {
-    return std::make_unique<ProbeWorker>(workers_made++);
+    const int id = workers_made++;
+    if (id == fail_making) throw std::runtime_error("no robot " + std::to_string(id));
+    return std::make_unique<ProbeWorker>(id);
   }
   mutable std::atomic<int> workers_made{0};
+  int fail_making = -1;
 
  private:
   class ProbeWorker final : public Worker {
@@ -86,6 +89,24 @@ TEST(ThreadEvaluator, WorkersAreMadeOnceAndReused) {
   EXPECT_EQ(ev.robots(), 3);
   for (int i = 0; i < 4; ++i) ev.evaluate(jobs(5), nullptr);
   EXPECT_EQ(task.workers_made.load(), 3);
+}
+
+TEST(ThreadEvaluator, AFailureToMakeARobotReachesTheCaller) {
+  ProbeTask task;
+  task.fail_making = 2;
+  try {
+    ThreadEvaluator ev(task, 4);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "no robot 2");
+  }
+  EXPECT_EQ(task.workers_made.load(), 4);
+}
+
+TEST(ThreadEvaluator, AnEmptyBatchGivesNoResults) {
+  ProbeTask task;
+  ThreadEvaluator ev(task, 2);
+  EXPECT_TRUE(ev.evaluate({}, nullptr).empty());
 }
 
 TEST(ThreadEvaluator, ReportsEveryTrialOneCallAtATime) {
