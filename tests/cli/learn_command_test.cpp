@@ -86,6 +86,24 @@ TEST_F(LearnCommand, AKilledRunResumesToByteIdenticalLogsAndResult) {
   }
 }
 
+// The example configs the docs point to, run as shipped: each learns what its comment promises.
+TEST_F(LearnCommand, TheShippedConfigsLearn) {
+  const std::string root = LAYLEARN_SOURCE_DIR;
+  auto f = learn({}, root + "/configs/quadratic.yaml", "quadratic");
+  ASSERT_EQ(f.status, 0) << f.err;
+  const std::string q = read(dir_ / "quadratic/result.yaml");
+  // The base ends near (3, -2, 5): score (minus the squared distance) above -1.5.
+  const double q_score = std::stod(q.substr(q.find("\nscore: ") + 8));
+  EXPECT_GT(q_score, -1.5) << q;
+  f = learn({}, root + "/configs/bernoulli.yaml", "bernoulli");
+  ASSERT_EQ(f.status, 0) << f.err;
+  const std::string b = read(dir_ / "bernoulli/result.yaml");
+  // From about 27% success to over 45% (100 final trials).
+  EXPECT_GT(std::stod(b.substr(b.find("\nscore: ") + 8)), 0.45) << b;
+  EXPECT_NE(b.find("\ntrials: 2020\n"), std::string::npos) << b;  // 20 x 8 x 12 + 100
+  EXPECT_NE(b.find("\n  slowdown_factor: 1\n"), std::string::npos) << b;  // as in every run of the paper
+}
+
 struct BadInput {
   const char* what;
   std::string config;  // the config's text; "" = no file at all
