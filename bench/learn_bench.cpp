@@ -29,7 +29,10 @@ void BM_PolicyGradientAskTell_t15_12dims(benchmark::State& state) {
     benchmark::DoNotOptimize(pg.recommend().data());
   }
 }
-BENCHMARK(BM_PolicyGradientAskTell_t15_12dims)->Repetitions(10)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PolicyGradientAskTell_t15_12dims)
+    ->Repetitions(10)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace laylearn

@@ -11,8 +11,9 @@ namespace laylearn::cli {
 
 void add_learn_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "learn", "Learn one layer's policy: the config names the task, parameter space, learner, "
-               "trials per policy and budget (docs/configs.md)");
+      "learn",
+      "Learn one layer's policy: the config names the task, parameter space, learner, "
+      "trials per policy and budget (docs/configs.md)");
   struct Options {
     std::string config, out;
     std::optional<std::uint64_t> seed;

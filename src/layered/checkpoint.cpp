@@ -52,23 +52,28 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     throw InputError(file, "", "a checkpoint (JSON)", std::string("a corrupt file: ") + e.what());
   }
   if (!j.is_object()) throw InputError(file, "", "a checkpoint (a JSON object)", j.type_name());
-  const auto& format = field(j, file, "format", "the string 'laylearn checkpoint 1'",
-                             &nlohmann::json::is_string);
-  if (format != kFormat) throw InputError(file, "format", std::string("'") + kFormat + "'", format.dump());
+  const auto& format =
+      field(j, file, "format", "the string 'laylearn checkpoint 1'", &nlohmann::json::is_string);
+  if (format != kFormat)
+    throw InputError(file, "format", std::string("'") + kFormat + "'", format.dump());
   Checkpoint c;
   c.layer = field(j, file, "layer", "a string", &nlohmann::json::is_string).get<std::string>();
   c.learner = field(j, file, "learner", "a string", &nlohmann::json::is_string).get<std::string>();
-  c.iterations = field(j, file, "iterations", "a whole number >= 0",
-                       &nlohmann::json::is_number_unsigned).get<std::int64_t>();
+  c.iterations =
+      field(j, file, "iterations", "a whole number >= 0", &nlohmann::json::is_number_unsigned)
+          .get<std::int64_t>();
   c.trials = field(j, file, "trials", "a whole number >= 0", &nlohmann::json::is_number_unsigned)
                  .get<std::int64_t>();
   c.robot_seconds =
       field(j, file, "robot_seconds", "a number", &nlohmann::json::is_number).get<double>();
-  c.iterations_bytes = field(j, file, "iterations_bytes", "a whole number >= 0",
-                             &nlohmann::json::is_number_unsigned).get<std::uint64_t>();
-  c.trials_bytes = field(j, file, "trials_bytes", "a whole number >= 0",
-                         &nlohmann::json::is_number_unsigned).get<std::uint64_t>();
-  if (!j.contains("best_score")) throw InputError(file, "best_score", "a number or null", "nothing");
+  c.iterations_bytes =
+      field(j, file, "iterations_bytes", "a whole number >= 0", &nlohmann::json::is_number_unsigned)
+          .get<std::uint64_t>();
+  c.trials_bytes =
+      field(j, file, "trials_bytes", "a whole number >= 0", &nlohmann::json::is_number_unsigned)
+          .get<std::uint64_t>();
+  if (!j.contains("best_score"))
+    throw InputError(file, "best_score", "a number or null", "nothing");
   const auto& best = j.at("best_score");
   if (best.is_number()) {
     c.best_score = best.get<double>();

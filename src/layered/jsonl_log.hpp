@@ -16,8 +16,8 @@ class JsonlLog {
   JsonlLog(const JsonlLog&) = delete;
   JsonlLog& operator=(const JsonlLog&) = delete;
 
-  void append(const std::string& line);  // adds the newline
-  void sync();                           // fsync
+  void append(const std::string& line);         // adds the newline
+  void sync();                                  // fsync
   std::uint64_t size() const { return size_; }  // bytes in the file
   const std::filesystem::path& path() const { return path_; }
 

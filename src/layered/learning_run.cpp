@@ -48,10 +48,13 @@ ojson in_space_order(const ParameterSpace& space, const nlohmann::json& v) {
 }
 
 ojson outcome_json(const TrialOutcome& t) {
-  return {{"value", t.value}, {"robot_seconds", t.robot_seconds}, {"detail", ojson::parse(t.detail.dump())}};
+  return {{"value", t.value},
+          {"robot_seconds", t.robot_seconds},
+          {"detail", ojson::parse(t.detail.dump())}};
 }
 
-std::string trial_line(const ojson& iteration, std::size_t policy, int trial, const TrialOutcome& t) {
+std::string trial_line(const ojson& iteration, std::size_t policy, int trial,
+                       const TrialOutcome& t) {
   ojson j = {{"iteration", iteration}, {"policy", policy}, {"trial", trial}};
   const ojson outcome = outcome_json(t);
   for (const auto& [k, v] : outcome.items()) j[k] = v;
@@ -62,7 +65,9 @@ std::string trial_line(const ojson& iteration, std::size_t policy, int trial, co
 ojson iteration_record(std::int64_t i, const Learner& learner, const ParameterSpace& space,
                        const Policy& base, std::span<const Candidate> batch,
                        std::span<const EvalResult> results) {
-  ojson r = {{"iteration", i}, {"learner", learner.name()}, {"base", named(space, base)},
+  ojson r = {{"iteration", i},
+             {"learner", learner.name()},
+             {"base", named(space, base)},
              {"increments", in_space_order(space, space.increments_json())},
              {"bounds", in_space_order(space, space.bounds_json())}};
   const ojson settings = ojson::parse(learner.settings().dump());
@@ -107,12 +112,14 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
   LearnConfig config = read_learn_config(req.config);
   if (req.seed) config.seed = *req.seed;
   if (req.robots) {
-    if (*req.robots < 1) throw InputError("", "--robots", "a whole number >= 1", std::to_string(*req.robots));
+    if (*req.robots < 1)
+      throw InputError("", "--robots", "a whole number >= 1", std::to_string(*req.robots));
     config.robots = *req.robots;
   }
   const Seed layer_seed = Seed(config.seed).child(config.layer);
   const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
-  const std::unique_ptr<Learner> learner = make_learner(config.learner, config.space, layer_seed.child("learner"));
+  const std::unique_ptr<Learner> learner =
+      make_learner(config.learner, config.space, layer_seed.child("learner"));
   const YAML::Node resolved = resolved_config(config, learner->settings());
   const RunDirectory dir{req.out};
 
@@ -140,23 +147,28 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
   if (req.resume) append_timing(timings_log, {{"resumed_after_iteration", cp.iterations}});
 
   const Clock::time_point start = Clock::now();
-  const std::string limit = config.budget.iterations ? "/" + std::to_string(*config.budget.iterations) : "";
+  const std::string limit =
+      config.budget.iterations ? "/" + std::to_string(*config.budget.iterations) : "";
   while (!(config.budget.iterations && cp.iterations >= *config.budget.iterations)) {
     const std::int64_t i = cp.iterations;
     const Policy base = learner->recommend();
     const std::vector<Candidate> batch = learner->ask();
     const auto needed = static_cast<std::int64_t>(batch.size()) * config.trials_per_policy;
     if (config.budget.trials && cp.trials + needed > *config.budget.trials) {
-      if (i == 0) progress << "warning: the trial budget allows no iteration of " << needed << " trials\n";
+      if (i == 0)
+        progress << "warning: the trial budget allows no iteration of " << needed << " trials\n";
       break;
     }
     std::vector<EvalJob> jobs;
     for (std::size_t p = 0; p < batch.size(); ++p) {
-      jobs.push_back({batch[p].values, config.trials_per_policy, layer_seed.child(static_cast<std::uint64_t>(i)).child(p)});
+      jobs.push_back({batch[p].values, config.trials_per_policy,
+                      layer_seed.child(static_cast<std::uint64_t>(i)).child(p)});
     }
     const Clock::time_point t0 = Clock::now();
-    const std::vector<EvalResult> results = evaluator.evaluate(
-        jobs, [&](std::size_t job, int trial, const TrialOutcome& o) { trials_log.append(trial_line(i, job, trial, o)); });
+    const std::vector<EvalResult> results =
+        evaluator.evaluate(jobs, [&](std::size_t job, int trial, const TrialOutcome& o) {
+          trials_log.append(trial_line(i, job, trial, o));
+        });
     std::vector<Evaluated> told;
     std::optional<double> base_score;
     for (std::size_t p = 0; p < batch.size(); ++p) {
@@ -177,18 +189,20 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
     write_checkpoint(dir.checkpoint(), cp);
     append_timing(timings_log, {{"iteration", i}, {"wall_seconds", seconds_since(t0)}});
     progress << "iteration " << i + 1 << limit << ": base score "
-             << (base_score ? brief(*base_score) : std::string("-")) << ", best so far " << brief(*cp.best_score)
-             << ", trials " << cp.trials << ", robot time " << fixed(cp.robot_seconds, 1) << " s, elapsed "
-             << fixed(seconds_since(start), 1) << " s" << std::endl;
+             << (base_score ? brief(*base_score) : std::string("-")) << ", best so far "
+             << brief(*cp.best_score) << ", trials " << cp.trials << ", robot time "
+             << fixed(cp.robot_seconds, 1) << " s, elapsed " << fixed(seconds_since(start), 1)
+             << " s" << std::endl;
   }
 
   // The recommendation's own estimate, from trials no learning decision has seen.
   const Policy recommended = learner->recommend();
   const EvalJob final_job{recommended, config.final_trials, layer_seed.child("final")};
   const Clock::time_point t0 = Clock::now();
-  const EvalResult final_result = evaluator.evaluate(std::span(&final_job, 1), [&](std::size_t, int trial, const TrialOutcome& o) {
-    trials_log.append(trial_line("final", 0, trial, o));
-  })[0];
+  const EvalResult final_result = evaluator.evaluate(
+      std::span(&final_job, 1), [&](std::size_t, int trial, const TrialOutcome& o) {
+        trials_log.append(trial_line("final", 0, trial, o));
+      })[0];
   trials_log.sync();
   append_timing(timings_log, {{"final", true}, {"wall_seconds", seconds_since(t0)}});
 

@@ -40,16 +40,18 @@ void check_iteration_log(const RunDirectory& dir, const Checkpoint& c) {
     const auto j = nlohmann::json::parse(text.substr(pos, end - pos), nullptr, false);
     if (j.is_discarded() || !j.is_object() || !j.contains("iteration") ||
         !j["iteration"].is_number_integer() || j["iteration"].get<std::int64_t>() != n) {
-      throw InputError(dir.iterations().string(), "", "iteration " + std::to_string(n) + " on line " +
-                           std::to_string(n + 1), "a line that is not it (the log does not match the checkpoint)");
+      throw InputError(dir.iterations().string(), "",
+                       "iteration " + std::to_string(n) + " on line " + std::to_string(n + 1),
+                       "a line that is not it (the log does not match the checkpoint)");
     }
     ++n;
     pos = end + 1;
   }
   if (pos != text.size() || n != c.iterations) {
-    throw InputError(dir.checkpoint().string(), "iterations_bytes",
-                     "the length of " + std::to_string(c.iterations) + " whole lines of iterations.jsonl",
-                     std::to_string(c.iterations_bytes) + " bytes holding " + std::to_string(n) + " lines");
+    throw InputError(
+        dir.checkpoint().string(), "iterations_bytes",
+        "the length of " + std::to_string(c.iterations) + " whole lines of iterations.jsonl",
+        std::to_string(c.iterations_bytes) + " bytes holding " + std::to_string(n) + " lines");
   }
 }
 
@@ -59,15 +61,18 @@ void check_new_run_directory(const RunDirectory& dir) {
   std::error_code ec;
   if (!fs::exists(dir.root, ec)) return;
   if (!fs::is_directory(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--out", "a new or empty directory", "a file that is not a directory");
+    throw InputError(dir.root.string(), "--out", "a new or empty directory",
+                     "a file that is not a directory");
   }
-  if (fs::exists(dir.config(), ec) || fs::exists(dir.checkpoint(), ec) || fs::exists(dir.iterations(), ec)) {
+  if (fs::exists(dir.config(), ec) || fs::exists(dir.checkpoint(), ec) ||
+      fs::exists(dir.iterations(), ec)) {
     throw InputError(dir.root.string(), "--out",
                      "a new or empty directory (add --resume to continue the run in it)",
                      "a directory that already holds a run");
   }
   if (!fs::is_empty(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--out", "a new or empty directory", "a directory holding other files");
+    throw InputError(dir.root.string(), "--out", "a new or empty directory",
+                     "a directory holding other files");
   }
 }
 
@@ -75,7 +80,8 @@ Checkpoint check_resumable_run(const RunDirectory& dir, const YAML::Node& resolv
                                const std::string& layer, Learner& learner) {
   std::error_code ec;
   if (!fs::is_directory(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--resume", "a run directory to resume", "no such directory");
+    throw InputError(dir.root.string(), "--resume", "a run directory to resume",
+                     "no such directory");
   }
   const ConfigNode saved = ConfigNode::load_file(dir.config().string());
   const std::string difference = first_config_difference(saved.yaml(), resolved);
@@ -85,7 +91,8 @@ Checkpoint check_resumable_run(const RunDirectory& dir, const YAML::Node& resolv
                      "a different value");
   }
   if (fs::exists(dir.result(), ec)) {
-    throw InputError(dir.root.string(), "--resume", "an unfinished run", "a finished run (result.yaml exists)");
+    throw InputError(dir.root.string(), "--resume", "an unfinished run",
+                     "a finished run (result.yaml exists)");
   }
   const Checkpoint c = read_checkpoint(dir.checkpoint());
   const std::string file = dir.checkpoint().string();
@@ -93,10 +100,12 @@ Checkpoint check_resumable_run(const RunDirectory& dir, const YAML::Node& resolv
   if (c.learner != learner.name()) {
     throw InputError(file, "learner", "'" + learner.name() + "'", "'" + c.learner + "'");
   }
-  for (const auto& [path, bytes] : {std::pair{dir.iterations(), c.iterations_bytes}, {dir.trials(), c.trials_bytes}}) {
+  for (const auto& [path, bytes] :
+       {std::pair{dir.iterations(), c.iterations_bytes}, {dir.trials(), c.trials_bytes}}) {
     const std::uint64_t have = file_size_or_zero(path);
     if (have < bytes) {
-      throw InputError(path.string(), "", "at least the " + std::to_string(bytes) + " bytes the checkpoint records",
+      throw InputError(path.string(), "",
+                       "at least the " + std::to_string(bytes) + " bytes the checkpoint records",
                        std::to_string(have) + " bytes");
     }
   }
@@ -104,14 +113,16 @@ Checkpoint check_resumable_run(const RunDirectory& dir, const YAML::Node& resolv
   try {
     learner.restore(c.learner_state);
   } catch (const std::invalid_argument& e) {
-    throw InputError(file, "learner_state", "a state of learner '" + learner.name() + "' for this space",
+    throw InputError(file, "learner_state",
+                     "a state of learner '" + learner.name() + "' for this space",
                      std::string("one that does not fit: ") + e.what());
   }
   return c;
 }
 
 void truncate_logs(const RunDirectory& dir, const Checkpoint& c) {
-  for (const auto& [path, bytes] : {std::pair{dir.iterations(), c.iterations_bytes}, {dir.trials(), c.trials_bytes}}) {
+  for (const auto& [path, bytes] :
+       {std::pair{dir.iterations(), c.iterations_bytes}, {dir.trials(), c.trials_bytes}}) {
     if (!fs::exists(path)) {
       std::ofstream create(path, std::ios::binary);
     }

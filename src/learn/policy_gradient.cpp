@@ -69,7 +69,8 @@ void PolicyGradient::tell(std::span<const Evaluated> batch) {
   }
   std::vector<double> scores;
   for (const Evaluated& e : batch) {
-    if (!std::isfinite(e.score)) throw std::invalid_argument("PolicyGradient::tell: a non-finite score");
+    if (!std::isfinite(e.score))
+      throw std::invalid_argument("PolicyGradient::tell: a non-finite score");
     scores.push_back(e.score);
   }
   const Eigen::VectorXd a = policy_gradient_adjustment(pending_, scores);  // steps 3 and 4
@@ -135,7 +136,8 @@ nlohmann::json PolicyGradient::state() const {
 
 void PolicyGradient::restore(const nlohmann::json& state) {
   try {
-    if (!state.is_object() || state.size() != 3) throw std::invalid_argument("not a policy gradient state");
+    if (!state.is_object() || state.size() != 3)
+      throw std::invalid_argument("not a policy gradient state");
     Policy base = space_.from_json(state.at("base"), "learner state");
     Rng rng = rng_;
     rng.load(state.at("rng").get<std::string>());
@@ -150,7 +152,8 @@ void PolicyGradient::restore(const nlohmann::json& state) {
       }
       pending.push_back(s);
     }
-    if (!pending.empty() && pending.size() != static_cast<std::size_t>(settings_.policies_per_iteration)) {
+    if (!pending.empty() &&
+        pending.size() != static_cast<std::size_t>(settings_.policies_per_iteration)) {
       throw std::invalid_argument("pending batch of the wrong size");
     }
     base_ = base;

@@ -40,15 +40,17 @@ std::unique_ptr<Learner> make_learner(const ConfigNode& learner_node, const Para
 
 std::unique_ptr<Learner> make_policy_gradient(const ConfigNode& node, const ParameterSpace& space,
                                               Seed seed) {
-  node.check_keys({"name", "policies_per_iteration", "step_size", "include_base", "step_convention"});
+  node.check_keys(
+      {"name", "policies_per_iteration", "step_size", "include_base", "step_convention"});
   PolicyGradientSettings s;
   s.include_base = node.get_bool("include_base", s.include_base);
   const std::int64_t minimum = s.include_base ? 3 : 2;
   const std::int64_t t = node.get_int("policies_per_iteration", s.policies_per_iteration);
   if (t < minimum || t > 100000) {
     node.at("policies_per_iteration")
-        .fail(s.include_base ? "a whole number from 3 to 100000 (the base and at least two perturbations)"
-                             : "a whole number from 2 to 100000");
+        .fail(s.include_base
+                  ? "a whole number from 3 to 100000 (the base and at least two perturbations)"
+                  : "a whole number from 2 to 100000");
   }
   s.policies_per_iteration = static_cast<int>(t);
   s.step_size = node.get_double("step_size", s.step_size);

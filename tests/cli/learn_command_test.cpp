@@ -30,7 +30,8 @@ std::string config_with(int trial_ms) {
 
 class LearnCommand : public testing::TempDirTest {
  protected:
-  testing::Finished learn(const std::vector<std::string>& extra, const std::string& config, const std::string& out) {
+  testing::Finished learn(const std::vector<std::string>& extra, const std::string& config,
+                          const std::string& out) {
     std::vector<std::string> args = {"learn", config, "--out", (dir_ / out).string()};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_program(args, (dir_ / ("log-" + out)).string());
@@ -44,8 +45,10 @@ TEST_F(LearnCommand, RunsShowingProgressAndASummaryNamingTheResult) {
   EXPECT_NE(f.err.find("iteration 1/12: base score "), std::string::npos) << f.err;
   EXPECT_NE(f.err.find(", trials 12, robot time 12.0 s, elapsed "), std::string::npos) << f.err;
   EXPECT_NE(f.err.find("iteration 12/12"), std::string::npos) << f.err;
-  EXPECT_EQ(f.out.rfind("learned in 12 iterations, 146 trials, 146 s of robot time: score ", 0), 0u) << f.out;
-  EXPECT_NE(f.out.find("-> " + (dir_ / "out/result.yaml").string() + "\n"), std::string::npos) << f.out;
+  EXPECT_EQ(f.out.rfind("learned in 12 iterations, 146 trials, 146 s of robot time: score ", 0), 0u)
+      << f.out;
+  EXPECT_NE(f.out.find("-> " + (dir_ / "out/result.yaml").string() + "\n"), std::string::npos)
+      << f.out;
 }
 
 TEST_F(LearnCommand, OneAndTwoRobotsGiveByteIdenticalLogsAndResults) {
@@ -67,8 +70,9 @@ TEST_F(LearnCommand, AKilledRunResumesToByteIdenticalLogsAndResult) {
   ASSERT_EQ(learn({}, cfg, "whole").status, 0);
   for (int stop_after : {3, 7}) {
     const std::string out = "killed" + std::to_string(stop_after);
-    const pid_t pid = testing::start_program({"learn", cfg, "--out", (dir_ / out).string(), "--robots", "2"},
-                                             (dir_ / ("log-" + out)).string());
+    const pid_t pid =
+        testing::start_program({"learn", cfg, "--out", (dir_ / out).string(), "--robots", "2"},
+                               (dir_ / ("log-" + out)).string());
     const auto log = dir_ / out / "iterations.jsonl";
     for (int waited = 0; waited < 20000; waited += 2) {
       std::string text = read(log);
@@ -81,7 +85,8 @@ TEST_F(LearnCommand, AKilledRunResumesToByteIdenticalLogsAndResult) {
     ASSERT_FALSE(std::filesystem::exists(dir_ / out / "result.yaml"));
     const auto resumed = learn({"--resume"}, cfg, out);
     ASSERT_EQ(resumed.status, 0) << resumed.err;
-    EXPECT_EQ(read(dir_ / out / "iterations.jsonl"), read(dir_ / "whole/iterations.jsonl")) << stop_after;
+    EXPECT_EQ(read(dir_ / out / "iterations.jsonl"), read(dir_ / "whole/iterations.jsonl"))
+        << stop_after;
     EXPECT_EQ(read(dir_ / out / "result.yaml"), read(dir_ / "whole/result.yaml")) << stop_after;
   }
 }
@@ -101,12 +106,13 @@ TEST_F(LearnCommand, TheShippedConfigsLearn) {
   // From about 27% success to over 45% (100 final trials).
   EXPECT_GT(std::stod(b.substr(b.find("\nscore: ") + 8)), 0.45) << b;
   EXPECT_NE(b.find("\ntrials: 2020\n"), std::string::npos) << b;  // 20 x 8 x 12 + 100
-  EXPECT_NE(b.find("\n  slowdown_factor: 1\n"), std::string::npos) << b;  // as in every run of the paper
+  EXPECT_NE(b.find("\n  slowdown_factor: 1\n"), std::string::npos)
+      << b;  // as in every run of the paper
 }
 
 struct BadInput {
   const char* what;
-  std::string config;  // the config's text; "" = no file at all
+  std::string config;                 // the config's text; "" = no file at all
   std::vector<std::string> messages;  // parts the message must contain
 };
 
@@ -118,42 +124,67 @@ TEST_F(LearnCommand, RefusesBadInputWithStatusTwoAMessageAndNoOutputDirectory) {
     return c;
   };
   std::string space_file_config = good;
-  space_file_config.replace(space_file_config.find("space:"), space_file_config.find("learner:") - space_file_config.find("space:"),
+  space_file_config.replace(space_file_config.find("space:"),
+                            space_file_config.find("learner:") - space_file_config.find("space:"),
                             "space_file: nowhere.yaml\n");
   const std::vector<BadInput> cases = {
-      {"missing file", "", {"c.yaml: expected a readable file, found no such file or no permission"}},
+      {"missing file",
+       "",
+       {"c.yaml: expected a readable file, found no such file or no permission"}},
       {"empty file", "\n", {"c.yaml: expected a YAML document, found nothing"}},
       {"not YAML", "layer: [q\nseed: {", {"c.yaml:", "expected valid YAML, found a syntax error"}},
-      {"truncated", good.substr(0, good.find("  - {name: y") + 20), {"c.yaml:6:", "expected valid YAML, found a syntax error"}},
+      {"truncated",
+       good.substr(0, good.find("  - {name: y") + 20),
+       {"c.yaml:6:", "expected valid YAML, found a syntax error"}},
       {"not a map", "- 1\n- 2\n", {"c.yaml:1: expected a map of keys to values, found a list"}},
-      {"wrong type", replace("trials_per_policy: 2", "trials_per_policy: two"),
+      {"wrong type",
+       replace("trials_per_policy: 2", "trials_per_policy: two"),
        {"c.yaml:8: key 'trials_per_policy': expected a whole number, found 'two'"}},
-      {"non-finite", replace("initial: 0, increment: 0.5, lower: -10, upper: 10}\n  - {name: y",
-                             "initial: .nan, increment: 0.5, lower: -10, upper: 10}\n  - {name: y"),
+      {"non-finite",
+       replace("initial: 0, increment: 0.5, lower: -10, upper: 10}\n  - {name: y",
+               "initial: .nan, increment: 0.5, lower: -10, upper: 10}\n  - {name: y"),
        {"c.yaml:5: key 'space[0].initial': expected a finite number, found '.nan'"}},
-      {"eps zero", replace("increment: 0.5, lower: -10, upper: 10}\n  - {name: y", "increment: 0, lower: -10, upper: 10}\n  - {name: y"),
+      {"eps zero",
+       replace("increment: 0.5, lower: -10, upper: 10}\n  - {name: y",
+               "increment: 0, lower: -10, upper: 10}\n  - {name: y"),
        {"c.yaml:5: key 'space[0].increment': expected a number > 0, found '0'"}},
-      {"eps negative", replace("deg, initial: 0, increment: 0.5", "deg, initial: 0, increment: -0.5"),
+      {"eps negative",
+       replace("deg, initial: 0, increment: 0.5", "deg, initial: 0, increment: -0.5"),
        {"c.yaml:6: key 'space[1].increment': expected a number > 0, found '-0.5'"}},
-      {"initial outside bounds", replace("deg, initial: 0", "deg, initial: 11"),
+      {"initial outside bounds",
+       replace("deg, initial: 0", "deg, initial: 11"),
        {"c.yaml:6: key 'space[1].initial': expected a number within [-10, 10], found '11'"}},
-      {"duplicate name", replace("{name: y", "{name: x"),
+      {"duplicate name",
+       replace("{name: y", "{name: x"),
        {"c.yaml:6: key 'space[1].name': expected a name not used before, found 'x' again"}},
-      {"unknown key", replace("trials_per_policy: 2", "trials_per_policy: 2\niterations: 5"),
-       {"c.yaml:9: key 'iterations': expected one of the keys {layer, seed, robots, task, space, space_file, "
+      {"unknown key",
+       replace("trials_per_policy: 2", "trials_per_policy: 2\niterations: 5"),
+       {"c.yaml:9: key 'iterations': expected one of the keys {layer, seed, robots, task, space, "
+        "space_file, "
         "learner, trials_per_policy, budget, final_trials}, found the unknown key 'iterations'"}},
-      {"unknown learner key", replace("include_base: false", "include_base: false, eta: 2"),
+      {"unknown learner key",
+       replace("include_base: false", "include_base: false, eta: 2"),
        {"c.yaml:7: key 'learner.eta': expected one of the keys"}},
-      {"unknown task key", replace("noise_sd: 1", "noise_sd: 1, noise: 2"), {"c.yaml:3: key 'task.noise': expected"}},
-      {"missing budget", replace("budget: {iterations: 12}", "budget: {}"),
-       {"c.yaml:9: key 'budget': expected a map with 'iterations', 'trials' or both, found neither"}},
-      {"missing space file", space_file_config, {"nowhere.yaml: expected a readable file, found no such file"}},
-      {"space and space_file", replace("space:", "space_file: nowhere.yaml\nspace:"),
+      {"unknown task key",
+       replace("noise_sd: 1", "noise_sd: 1, noise: 2"),
+       {"c.yaml:3: key 'task.noise': expected"}},
+      {"missing budget",
+       replace("budget: {iterations: 12}", "budget: {}"),
+       {"c.yaml:9: key 'budget': expected a map with 'iterations', 'trials' or both, found "
+        "neither"}},
+      {"missing space file",
+       space_file_config,
+       {"nowhere.yaml: expected a readable file, found no such file"}},
+      {"space and space_file",
+       replace("space:", "space_file: nowhere.yaml\nspace:"),
        {"c.yaml:4: key 'space_file': expected either space or space_file, not both, found both"}},
-      {"bad robots", replace("seed: 3", "seed: 3\nrobots: 0"),
+      {"bad robots",
+       replace("seed: 3", "seed: 3\nrobots: 0"),
        {"c.yaml:3: key 'robots': expected a whole number from 1 to 1024, found '0'"}},
-      {"unknown task", replace("name: noisy_quadratic", "name: rosenbrock"),
-       {"c.yaml:3: key 'task.name': expected one of the tasks {noisy_quadratic, bernoulli}, found 'rosenbrock'"}},
+      {"unknown task",
+       replace("name: noisy_quadratic", "name: rosenbrock"),
+       {"c.yaml:3: key 'task.name': expected one of the tasks {noisy_quadratic, bernoulli}, found "
+        "'rosenbrock'"}},
   };
   for (const auto& c : cases) {
     const auto cfg = dir_ / "c.yaml";
@@ -161,7 +192,8 @@ TEST_F(LearnCommand, RefusesBadInputWithStatusTwoAMessageAndNoOutputDirectory) {
     if (!c.config.empty()) write("c.yaml", c.config);
     const auto f = learn({}, cfg.string(), "out");
     EXPECT_EQ(f.status, 2) << c.what << "\n" << f.err;
-    for (const auto& m : c.messages) EXPECT_NE(f.err.find(m), std::string::npos) << c.what << ": " << f.err;
+    for (const auto& m : c.messages)
+      EXPECT_NE(f.err.find(m), std::string::npos) << c.what << ": " << f.err;
     EXPECT_EQ(f.err.rfind("laylearn: error: ", 0), 0u) << c.what << ": " << f.err;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "out")) << c.what;
   }
@@ -173,18 +205,23 @@ TEST_F(LearnCommand, RefusesToOverwriteARunAndACorruptCheckpoint) {
   const std::string before = read(dir_ / "out/iterations.jsonl");
   auto f = learn({}, cfg, "out");
   EXPECT_EQ(f.status, 2);
-  EXPECT_NE(f.err.find("expected a new or empty directory (add --resume to continue the run in it), found a "
-                       "directory that already holds a run"),
-            std::string::npos)
+  EXPECT_NE(
+      f.err.find(
+          "expected a new or empty directory (add --resume to continue the run in it), found a "
+          "directory that already holds a run"),
+      std::string::npos)
       << f.err;
   EXPECT_EQ(read(dir_ / "out/iterations.jsonl"), before);
   std::filesystem::remove(dir_ / "out/result.yaml");
   write("out/checkpoint.json", "{\"format\": \"laylearn checkpoint 1\", \"lay");
   f = learn({"--resume"}, cfg, "out");
   EXPECT_EQ(f.status, 2);
-  EXPECT_NE(f.err.find("checkpoint.json: expected a checkpoint (JSON), found a corrupt file"), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("checkpoint.json: expected a checkpoint (JSON), found a corrupt file"),
+            std::string::npos)
+      << f.err;
   EXPECT_EQ(read(dir_ / "out/iterations.jsonl"), before);
-  f = run_program({"learn", cfg, "--out", (dir_ / "x").string(), "--robots", "0"}, (dir_ / "log-x").string());
+  f = run_program({"learn", cfg, "--out", (dir_ / "x").string(), "--robots", "0"},
+                  (dir_ / "log-x").string());
   EXPECT_EQ(f.status, 2) << f.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x"));
 }

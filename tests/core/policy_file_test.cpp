@@ -19,7 +19,8 @@ const ParameterSpace kSpace({{"slowdown_dist", "mm", 200, 10, 0, 1000},
 class PolicyFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("laylearn-policy-file-" + std::to_string(::getpid()));
+    dir_ = std::filesystem::temp_directory_path() /
+           ("laylearn-policy-file-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -42,9 +43,15 @@ class PolicyFile : public ::testing::Test {
 TEST_F(PolicyFile, WritesNumbersThatReadBackExactly) {
   const Policy p = Eigen::Vector3d(0.1 + 0.2, 1.0 / 3.0, -1.2345678901234567e-250);
   const auto path = dir_ / "result.yaml";
-  write_policy_file(path, kSpace, p, {{"task", std::string("ball \"acquisition\"")}, {"score", 0.77}, {"trials", std::int64_t{768}}});
+  write_policy_file(path, kSpace, p,
+                    {{"task", std::string("ball \"acquisition\"")},
+                     {"score", 0.77},
+                     {"trials", std::int64_t{768}}});
   EXPECT_EQ(read_policy_file(path.string(), kSpace), p);
-  const std::string text = format_policy_file(kSpace, p, {{"task", std::string("ball \"acquisition\"")}, {"score", 0.77}, {"trials", std::int64_t{768}}});
+  const std::string text = format_policy_file(kSpace, p,
+                                              {{"task", std::string("ball \"acquisition\"")},
+                                               {"score", 0.77},
+                                               {"trials", std::int64_t{768}}});
   EXPECT_EQ(text,
             "policy:\n"
             "  slowdown_dist: 0.30000000000000004\n"
@@ -57,14 +64,17 @@ TEST_F(PolicyFile, WritesNumbersThatReadBackExactly) {
 }
 
 TEST_F(PolicyFile, RefusesPoliciesThatDoNotFitTheSpace) {
-  EXPECT_EQ(error_of("score: 1\n"), ":1: key 'policy': expected a value, found nothing (the key is missing)");
-  EXPECT_EQ(error_of("policy: 3\n"), ":1: key 'policy': expected a map of keys to values, found '3'");
+  EXPECT_EQ(error_of("score: 1\n"),
+            ":1: key 'policy': expected a value, found nothing (the key is missing)");
+  EXPECT_EQ(error_of("policy: 3\n"),
+            ":1: key 'policy': expected a map of keys to values, found '3'");
   EXPECT_EQ(error_of("policy: {slowdown_dist: 190, slowdown_factor: 1}\n"),
             ":1: key 'policy.odd name': expected a value, found nothing (the key is missing)");
   EXPECT_EQ(error_of("policy: {slowdown_dist: 190, slowdown_factor: 1.5, odd name: 0}\n"),
             ":1: key 'policy.slowdown_factor': expected a number within [0, 1], found '1.5'");
   EXPECT_EQ(error_of("policy: {slowdown_dist: 190, slowdown_factor: 1, odd name: 0, speed: 3}\n"),
-            ":1: key 'policy.speed': expected one of the keys {slowdown_dist, slowdown_factor, odd name}, found "
+            ":1: key 'policy.speed': expected one of the keys {slowdown_dist, slowdown_factor, odd "
+            "name}, found "
             "the unknown key 'speed'");
   EXPECT_EQ(error_of("policy: {slowdown_dist: fast, slowdown_factor: 1, odd name: 0}\n"),
             ":1: key 'policy.slowdown_dist': expected a number, found 'fast'");
@@ -83,7 +93,8 @@ TEST_F(PolicyFile, TheDocumentedExampleReads) {
                                     {"capture_angle", "deg", 15, 5, 0, 90},
                                     {"capture_dist", "mm", 110, 10, 50, 300},
                                     {"turn_cutoff", "deg", 90, 10, 0, 180}});
-  const Policy p = read_policy_file(write(text.substr(start, text.find("```", start) - start)), acquisition);
+  const Policy p =
+      read_policy_file(write(text.substr(start, text.find("```", start) - start)), acquisition);
   EXPECT_EQ(p, (Eigen::Matrix<double, 5, 1>() << 193, 1, 32, 155, 80).finished());
 }
 

@@ -135,7 +135,8 @@ TEST(ThreadEvaluator, HandsOutJobsDynamically) {
   batch[0].policy[1] = 150;
   const auto r = ev.evaluate(batch, nullptr);
   const int slow_robot = r[0].trials[0].detail["robot"];
-  for (std::size_t j = 1; j < r.size(); ++j) EXPECT_NE(int(r[j].trials[0].detail["robot"]), slow_robot) << j;
+  for (std::size_t j = 1; j < r.size(); ++j)
+    EXPECT_NE(int(r[j].trials[0].detail["robot"]), slow_robot) << j;
 }
 
 TEST(ThreadEvaluator, AWorkersExceptionReachesTheCallerAfterTheOthersStop) {
@@ -158,9 +159,10 @@ TEST(ThreadEvaluator, AWorkersExceptionReachesTheCallerAfterTheOthersStop) {
 TEST(ThreadEvaluator, AnExceptionFromTheCallbackIsPropagatedToo) {
   ProbeTask task;
   ThreadEvaluator ev(task, 2);
-  EXPECT_THROW(ev.evaluate(jobs(6), [](std::size_t job, int, const TrialOutcome&) {
-    if (job == 4) throw std::runtime_error("disk full");
-  }),
+  EXPECT_THROW(ev.evaluate(jobs(6),
+                           [](std::size_t job, int, const TrialOutcome&) {
+                             if (job == 4) throw std::runtime_error("disk full");
+                           }),
                std::runtime_error);
 }
 

@@ -15,7 +15,8 @@ namespace {
 void iterate(Learner& learner, Evaluator& ev, int trials, Seed layer, std::uint64_t i) {
   const auto batch = learner.ask();
   std::vector<EvalJob> jobs;
-  for (std::size_t p = 0; p < batch.size(); ++p) jobs.push_back({batch[p].values, trials, layer.child(i).child(p)});
+  for (std::size_t p = 0; p < batch.size(); ++p)
+    jobs.push_back({batch[p].values, trials, layer.child(i).child(p)});
   const auto results = ev.evaluate(jobs, nullptr);
   std::vector<Evaluated> told;
   for (std::size_t p = 0; p < batch.size(); ++p) told.push_back({batch[p], results[p].score});
@@ -25,7 +26,8 @@ void iterate(Learner& learner, Evaluator& ev, int trials, Seed layer, std::uint6
 TEST(Convergence, PolicyGradientReachesTheQuadraticsOptimum) {
   // Three parameters start 6.16 from the optimum (3, -2, 5); each step moves the base by
   // eta * eps = 1. Noise sd 2 per trial, 3 trials per policy, t = 15 (Kohl & Stone's setting).
-  const ParameterSpace space({{"x", "", 0, 0.5, -10, 10}, {"y", "", 0, 0.5, -10, 10}, {"z", "", 0, 0.5, -10, 10}});
+  const ParameterSpace space(
+      {{"x", "", 0, 0.5, -10, 10}, {"y", "", 0, 0.5, -10, 10}, {"z", "", 0, 0.5, -10, 10}});
   const Policy optimum = Eigen::Vector3d(3, -2, 5);
   NoisyQuadratic task(space, optimum, Eigen::Vector3d::Ones(), 2.0, {});
   ThreadEvaluator ev(task, 2);

@@ -41,10 +41,12 @@ class LearningRun : public testing::TempDirTest {
  protected:
   LearnSummary run(const std::string& config_text, const std::string& out, bool resume = false) {
     std::ostringstream progress;
-    return run_learning({write("config.yaml", config_text), dir_ / out, std::nullopt, std::nullopt, resume},
-                        progress);
+    return run_learning(
+        {write("config.yaml", config_text), dir_ / out, std::nullopt, std::nullopt, resume},
+        progress);
   }
-  std::string error_of(const std::string& config_text, const std::string& out, bool resume = false) {
+  std::string error_of(const std::string& config_text, const std::string& out,
+                       bool resume = false) {
     try {
       run(config_text, out, resume);
     } catch (const InputError& e) {
@@ -56,7 +58,8 @@ class LearningRun : public testing::TempDirTest {
 
 TEST_F(LearningRun, WritesEveryFileAndTheResultInThePolicyFormat) {
   const LearnSummary s = run(kConfig, "out");
-  for (const char* f : {"config.yaml", "iterations.jsonl", "trials.jsonl", "timings.jsonl", "checkpoint.json", "result.yaml"}) {
+  for (const char* f : {"config.yaml", "iterations.jsonl", "trials.jsonl", "timings.jsonl",
+                        "checkpoint.json", "result.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f)) << f;
   }
   EXPECT_EQ(s.iterations, 8);
@@ -65,7 +68,8 @@ TEST_F(LearningRun, WritesEveryFileAndTheResultInThePolicyFormat) {
   const auto its = lines(read(dir_ / "out/iterations.jsonl"));
   ASSERT_EQ(its.size(), 8u);
   const ParameterSpace space({{"x", "", 0, 0.5, -10, 10}, {"y", "", 0, 0.5, -1, 10}});
-  EXPECT_EQ(read_policy_file((dir_ / "out/result.yaml").string(), space), space.from_json(its.back()["next_base"], ""));
+  EXPECT_EQ(read_policy_file((dir_ / "out/result.yaml").string(), space),
+            space.from_json(its.back()["next_base"], ""));
   const std::string result = read(dir_ / "out/result.yaml");
   EXPECT_NE(result.find("\ntask: \"noisy_quadratic\"\n"), std::string::npos) << result;
   EXPECT_NE(result.find("\ntrials: 124\nrobot_seconds: 248\n"), std::string::npos) << result;
@@ -82,8 +86,9 @@ TEST_F(LearningRun, EachIterationLogsExactlyTheFieldsNeededToRecomputeIt) {
     const auto& r = its[i];
     std::vector<std::string> keys;
     for (const auto& [k, v] : r.items()) keys.push_back(k);
-    EXPECT_EQ(keys, (std::vector<std::string>{"base", "bounds", "include_base", "increments", "iteration", "learner",
-                                              "next_base", "policies", "policies_per_iteration", "step_convention",
+    EXPECT_EQ(keys, (std::vector<std::string>{"base", "bounds", "include_base", "increments",
+                                              "iteration", "learner", "next_base", "policies",
+                                              "policies_per_iteration", "step_convention",
                                               "step_size"}));  // (nlohmann::json sorts them)
     EXPECT_EQ(r["iteration"], i);
     EXPECT_EQ(r["base"], previous_next);
@@ -121,15 +126,19 @@ TEST_F(LearningRun, TrialsAreSeededFromRunLayerIterationPolicyAndTrial) {
       for (std::uint64_t k : {0, 2}) {
         Rng rng(Seed(7).child("q").child(i).child(p).child(k));
         const Policy values = space.from_json(its[i]["policies"][p]["values"], "");
-        EXPECT_EQ(its[i]["policies"][p]["trials"][k]["value"].get<double>(), task.draw(values, rng).value);
+        EXPECT_EQ(its[i]["policies"][p]["trials"][k]["value"].get<double>(),
+                  task.draw(values, rng).value);
       }
     }
   }
   // Trial log lines carry the same values as the iteration log.
   const auto trials = lines(read(dir_ / "out/trials.jsonl"));
-  EXPECT_EQ(trials[0], (nlohmann::json{{"iteration", 0}, {"policy", 0}, {"trial", 0},
+  EXPECT_EQ(trials[0], (nlohmann::json{{"iteration", 0},
+                                       {"policy", 0},
+                                       {"trial", 0},
                                        {"value", its[0]["policies"][0]["trials"][0]["value"]},
-                                       {"robot_seconds", 2.0}, {"detail", nlohmann::json::object()}}));
+                                       {"robot_seconds", 2.0},
+                                       {"detail", nlohmann::json::object()}}));
   EXPECT_EQ(trials.back()["iteration"], "final");
 }
 
@@ -137,8 +146,8 @@ TEST_F(LearningRun, NeverStartsAnIterationThatWouldPassTheTrialBudget) {
   std::string config = kConfig;
   config.replace(config.find("budget: {iterations: 8}"), 23, "budget: {trials: 100}");
   const LearnSummary s = run(config, "out");
-  EXPECT_EQ(s.iterations, 6);          // 6 x 15 = 90; a seventh would need 105
-  EXPECT_EQ(s.trials, 90 + 4);         // the final evaluation comes on top
+  EXPECT_EQ(s.iterations, 6);   // 6 x 15 = 90; a seventh would need 105
+  EXPECT_EQ(s.trials, 90 + 4);  // the final evaluation comes on top
 }
 
 TEST_F(LearningRun, TheSavedConfigIsCompleteAndReproducesTheRun) {
@@ -160,7 +169,8 @@ TEST_F(LearningRun, ResumingFromAnyCheckpointReproducesTheRun) {
   std::filesystem::remove(dir_ / "part/result.yaml");
   // Simulate a kill in iteration 3: some trials of it are logged, the checkpoint is older.
   {
-    std::ofstream(dir_ / "part/trials.jsonl", std::ios::app) << "{\"iteration\":3,\"policy\":0,\"tr";
+    std::ofstream(dir_ / "part/trials.jsonl", std::ios::app)
+        << "{\"iteration\":3,\"policy\":0,\"tr";
   }
   // The run config says 3 iterations; rewrite it to 8 so the resume matches the full config.
   std::filesystem::copy_file(dir_ / "full/config.yaml", dir_ / "part/config.yaml",
@@ -174,18 +184,23 @@ TEST_F(LearningRun, ResumingFromAnyCheckpointReproducesTheRun) {
 TEST_F(LearningRun, RefusesToOverwriteARunOrResumeAMismatchedOne) {
   run(kConfig, "out");
   const std::string out = (dir_ / "out").string();
-  EXPECT_EQ(error_of(kConfig, "out"), out + ": key '--out': expected a new or empty directory (add --resume to "
-                                            "continue the run in it), found a directory that already holds a run");
-  EXPECT_EQ(error_of(kConfig, "out", true),
-            out + ": key '--resume': expected an unfinished run, found a finished run (result.yaml exists)");
+  EXPECT_EQ(error_of(kConfig, "out"),
+            out +
+                ": key '--out': expected a new or empty directory (add --resume to "
+                "continue the run in it), found a directory that already holds a run");
+  EXPECT_EQ(error_of(kConfig, "out", true), out +
+                                                ": key '--resume': expected an unfinished run, "
+                                                "found a finished run (result.yaml exists)");
   std::filesystem::remove(dir_ / "out/result.yaml");
   std::string other = kConfig;
   other.replace(other.find("seed: 7"), 7, "seed: 8");
-  EXPECT_EQ(error_of(other, "out", true),
-            out + "/config.yaml: key 'seed': expected the same value as the config given now (a resumed run must "
-                  "keep its config), found a different value");
+  EXPECT_EQ(error_of(other, "out", true), out +
+                                              "/config.yaml: key 'seed': expected the same value "
+                                              "as the config given now (a resumed run must "
+                                              "keep its config), found a different value");
   EXPECT_EQ(error_of(kConfig, "nothing-here", true),
-            (dir_ / "nothing-here").string() + ": key '--resume': expected a run directory to resume, found no such directory");
+            (dir_ / "nothing-here").string() +
+                ": key '--resume': expected a run directory to resume, found no such directory");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "nothing-here"));
 }
 
@@ -201,28 +216,38 @@ TEST_F(LearningRun, RefusesACorruptOrMismatchedCheckpoint) {
     write("out/checkpoint.json", text);
     return error_of(config, "out", true);
   };
-  EXPECT_EQ(with(good.substr(0, good.size() / 2)).rfind(name + ": expected a checkpoint (JSON), found a corrupt file", 0), 0u);
+  EXPECT_EQ(with(good.substr(0, good.size() / 2))
+                .rfind(name + ": expected a checkpoint (JSON), found a corrupt file", 0),
+            0u);
   auto j = nlohmann::json::parse(good);
   auto edit = [&](const char* key, nlohmann::json v) {
     auto k = j;
     k[key] = v;
     return with(k.dump());
   };
-  EXPECT_EQ(edit("iterations", "two"), name + ": key 'iterations': expected a whole number >= 0, found \"two\"");
-  EXPECT_EQ(edit("learner", "cma_es"), name + ": key 'learner': expected 'policy_gradient', found 'cma_es'");
+  EXPECT_EQ(edit("iterations", "two"),
+            name + ": key 'iterations': expected a whole number >= 0, found \"two\"");
+  EXPECT_EQ(edit("learner", "cma_es"),
+            name + ": key 'learner': expected 'policy_gradient', found 'cma_es'");
   EXPECT_EQ(edit("iterations_bytes", 99999999),
-            (dir_ / "out/iterations.jsonl").string() + ": expected at least the 99999999 bytes the checkpoint records, found " +
-                std::to_string(std::filesystem::file_size(dir_ / "out/iterations.jsonl")) + " bytes");
-  EXPECT_EQ(edit("iterations", 1).find(name + ": key 'iterations_bytes': expected the length of 1 whole lines"), 0u);
+            (dir_ / "out/iterations.jsonl").string() +
+                ": expected at least the 99999999 bytes the checkpoint records, found " +
+                std::to_string(std::filesystem::file_size(dir_ / "out/iterations.jsonl")) +
+                " bytes");
+  EXPECT_EQ(edit("iterations", 1)
+                .find(name + ": key 'iterations_bytes': expected the length of 1 whole lines"),
+            0u);
   auto state = j["learner_state"];
   state["base"]["x"] = 99;
-  EXPECT_EQ(edit("learner_state", state).find(name + ": key 'learner_state': expected a state of learner "
-                                                      "'policy_gradient' for this space, found one that does not fit"),
+  EXPECT_EQ(edit("learner_state", state)
+                .find(name + ": key 'learner_state': expected a state of learner "
+                             "'policy_gradient' for this space, found one that does not fit"),
             0u);
   std::filesystem::remove(cp);
   EXPECT_EQ(with("").find(name + ": expected a checkpoint"), 0u);
   std::filesystem::remove(cp);
-  EXPECT_EQ(error_of(config, "out", true), name + ": expected a checkpoint file, found no such file or no permission");
+  EXPECT_EQ(error_of(config, "out", true),
+            name + ": expected a checkpoint file, found no such file or no permission");
   // Nothing was changed by the refusals: the good checkpoint resumes.
   write("out/checkpoint.json", good);
   EXPECT_EQ(run(config, "out", true).iterations, 2);

@@ -54,7 +54,8 @@ TEST(PolicyGradient, BaseBetterThanBothNeighboursEverywhereLeavesTheBaseUnchange
 
 TEST(PolicyGradient, BaseBetterInOneDimensionOnlyStepsAlongTheOther) {
   // 4.2 beats a's 4 and 1 (A_a = 0) but not b's 4.5 (A_b = 4): the whole step goes to b.
-  EXPECT_EQ(policy_gradient_adjustment(example_signs(), example_scores(4.2)), Eigen::Vector2d(0, 4));
+  EXPECT_EQ(policy_gradient_adjustment(example_signs(), example_scores(4.2)),
+            Eigen::Vector2d(0, 4));
   EXPECT_EQ(next_base(example_signs(), example_scores(4.2)), Eigen::Vector2d(10, 24));
 }
 
@@ -169,7 +170,8 @@ TEST(PolicyGradient, StateRestoresBaseAndRandomStreamExactly) {
   for (int it = 0; it < 4; ++it) {
     auto batch = a.ask();
     std::vector<Evaluated> told;
-    for (std::size_t p = 0; p < batch.size(); ++p) told.push_back({batch[p], batch[p].values[0] - 0.1 * p});
+    for (std::size_t p = 0; p < batch.size(); ++p)
+      told.push_back({batch[p], batch[p].values[0] - 0.1 * p});
     a.tell(told);
   }
   PolicyGradient b(two_dims(), s, Seed(999));

@@ -30,10 +30,11 @@ TEST(LearnerRegistry, BuildsThePolicyGradientWithThePapersDefaults) {
 }
 
 TEST(LearnerRegistry, ReadsEverySetting) {
-  auto l = make_learner(ConfigNode::parse("{name: policy_gradient, policies_per_iteration: 15, step_size: 0.5, "
-                                          "include_base: false, step_convention: unit}",
-                                          "c.yaml"),
-                        kSpace, Seed(1));
+  auto l = make_learner(
+      ConfigNode::parse("{name: policy_gradient, policies_per_iteration: 15, step_size: 0.5, "
+                        "include_base: false, step_convention: unit}",
+                        "c.yaml"),
+      kSpace, Seed(1));
   EXPECT_EQ(l->settings(), (nlohmann::json{{"policies_per_iteration", 15},
                                            {"step_size", 0.5},
                                            {"include_base", false},
@@ -41,14 +42,17 @@ TEST(LearnerRegistry, ReadsEverySetting) {
 }
 
 TEST(LearnerRegistry, RefusesBadSettingsNamingKeyAndValue) {
-  EXPECT_EQ(error_of("{name: simplex}"),
-            "c.yaml:1: key 'name': expected one of the learners {policy_gradient}, found 'simplex'");
-  EXPECT_EQ(error_of("{name: policy_gradient, eta: 2}"),
-            "c.yaml:1: key 'eta': expected one of the keys {name, policies_per_iteration, step_size, "
-            "include_base, step_convention}, found the unknown key 'eta'");
-  EXPECT_EQ(error_of("{name: policy_gradient, policies_per_iteration: 2}"),
-            "c.yaml:1: key 'policies_per_iteration': expected a whole number from 3 to 100000 (the base "
-            "and at least two perturbations), found '2'");
+  EXPECT_EQ(
+      error_of("{name: simplex}"),
+      "c.yaml:1: key 'name': expected one of the learners {policy_gradient}, found 'simplex'");
+  EXPECT_EQ(
+      error_of("{name: policy_gradient, eta: 2}"),
+      "c.yaml:1: key 'eta': expected one of the keys {name, policies_per_iteration, step_size, "
+      "include_base, step_convention}, found the unknown key 'eta'");
+  EXPECT_EQ(
+      error_of("{name: policy_gradient, policies_per_iteration: 2}"),
+      "c.yaml:1: key 'policies_per_iteration': expected a whole number from 3 to 100000 (the base "
+      "and at least two perturbations), found '2'");
   EXPECT_EQ(error_of("{name: policy_gradient, step_size: 0}"),
             "c.yaml:1: key 'step_size': expected a number > 0, found '0'");
   EXPECT_EQ(error_of("{name: policy_gradient, step_size: .inf}"),

@@ -57,7 +57,8 @@ TEST(NoisyQuadratic, NoiseHasTheConfiguredSpread) {
 }
 
 TEST(BenchmarkTasks, TrialKDrawsFromSeedChildKAndAccountsRobotTime) {
-  auto t = task("{name: noisy_quadratic, optimum: {x: 0, y: 0}, noise_sd: 1, seconds_per_trial: 2.5}");
+  auto t =
+      task("{name: noisy_quadratic, optimum: {x: 0, y: 0}, noise_sd: 1, seconds_per_trial: 2.5}");
   const auto& q = dynamic_cast<const NoisyQuadratic&>(*t);
   const Policy p = Eigen::Vector2d(1, 0);
   const auto three = run(*t, p, 3, Seed(77));
@@ -99,9 +100,11 @@ TEST(Bernoulli, SuccessProbabilityIsASmoothBumpAtTheOptimum) {
 TEST(TaskRegistry, RefusesBadSettingsNamingKeyAndValue) {
   EXPECT_EQ(task_names(), (std::vector<std::string>{"noisy_quadratic", "bernoulli"}));
   EXPECT_EQ(error_of("{name: rosenbrock}"),
-            "t.yaml:1: key 'name': expected one of the tasks {noisy_quadratic, bernoulli}, found 'rosenbrock'");
+            "t.yaml:1: key 'name': expected one of the tasks {noisy_quadratic, bernoulli}, found "
+            "'rosenbrock'");
   EXPECT_EQ(error_of("{name: noisy_quadratic, optimum: {x: 0, y: 0}, noise: 1}"),
-            "t.yaml:1: key 'noise': expected one of the keys {name, optimum, scale, noise_sd, seconds_per_trial, "
+            "t.yaml:1: key 'noise': expected one of the keys {name, optimum, scale, noise_sd, "
+            "seconds_per_trial, "
             "trial_wall_ms}, found the unknown key 'noise'");
   EXPECT_EQ(error_of("{name: noisy_quadratic, optimum: {x: 0}}"),
             "t.yaml:1: key 'optimum.y': expected a value, found nothing (the key is missing)");
