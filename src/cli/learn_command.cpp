@@ -1,4 +1,5 @@
 // laylearn learn CONFIG --out DIR [--seed S] [--robots R] [--resume]
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -36,8 +37,8 @@ void add_learn_command(CLI::App& app) {
                          .resume = opt->resume};
     const LearnSummary s = run_learning(request, std::cerr);
     std::cout << "learned in " << s.iterations << " iterations, " << s.trials << " trials, "
-              << fmt_num(s.robot_seconds) << " s of robot time: score " << fmt_num(s.score) << " ("
-              << s.score_unit << ") -> " << s.result_file.string() << std::endl;
+              << fmt_num(s.robot_seconds) << " s of robot time: score " << std::setprecision(4)
+              << s.score << " (" << s.score_unit << ") -> " << s.result_file.string() << std::endl;
   });
 }
 
