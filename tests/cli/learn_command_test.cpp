@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <sstream>
 #include <thread>
 
 #include "../layered/run_fixture.hpp"
@@ -26,6 +28,14 @@ std::string config_with(int trial_ms) {
   std::string c = kConfig;
   c.replace(c.find("TRIAL_MS"), 8, std::to_string(trial_ms));
   return c;
+}
+
+std::vector<std::string> sorted_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 class LearnCommand : public testing::TempDirTest {
@@ -88,6 +98,10 @@ TEST_F(LearnCommand, AKilledRunResumesToByteIdenticalLogsAndResult) {
     EXPECT_EQ(read(dir_ / out / "iterations.jsonl"), read(dir_ / "whole/iterations.jsonl"))
         << stop_after;
     EXPECT_EQ(read(dir_ / out / "result.yaml"), read(dir_ / "whole/result.yaml")) << stop_after;
+    // Every trial is logged exactly once, the killed iteration's included (two robots log in
+    // finishing order, so compare the sorted lines).
+    EXPECT_EQ(sorted_lines(read(dir_ / out / "trials.jsonl")),
+              sorted_lines(read(dir_ / "whole/trials.jsonl")));
   }
 }
 
