@@ -6,6 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace laylearn {
 
@@ -29,7 +30,7 @@ struct ThreadEvaluator::Pool {
 
   void fail(std::exception_ptr e) {
     std::lock_guard lock(m);
-    if (!error) error = e;
+    if (!error) error = std::move(e);
     stop.store(true);
   }
 };

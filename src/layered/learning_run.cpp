@@ -103,7 +103,7 @@ std::string brief(double v) {
   return s.str();
 }
 
-void append_timing(JsonlLog& log, ojson j) { log.append(j.dump()); }
+void append_timing(JsonlLog& log, const ojson& j) { log.append(j.dump()); }
 
 }  // namespace
 

@@ -94,7 +94,7 @@ Checkpoint check_resumable_run(const RunDirectory& dir, const YAML::Node& resolv
     throw InputError(dir.root.string(), "--resume", "an unfinished run",
                      "a finished run (result.yaml exists)");
   }
-  const Checkpoint c = read_checkpoint(dir.checkpoint());
+  Checkpoint c = read_checkpoint(dir.checkpoint());
   const std::string file = dir.checkpoint().string();
   if (c.layer != layer) throw InputError(file, "layer", "'" + layer + "'", "'" + c.layer + "'");
   if (c.learner != learner.name()) {
