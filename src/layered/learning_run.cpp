@@ -108,7 +108,6 @@ void append_timing(JsonlLog& log, const ojson& j) { log.append(j.dump()); }
 }  // namespace
 
 LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
-  // Everything is read, built and checked before the output directory is touched.
   LearnConfig config = read_learn_config(req.config);
   if (req.seed) config.seed = *req.seed;
   if (req.robots) {
@@ -116,25 +115,31 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
       throw InputError("", "--robots", "a whole number >= 1", std::to_string(*req.robots));
     config.robots = *req.robots;
   }
+  return run_learning(config, req.out, req.resume, progress);
+}
+
+LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path& out, bool resume,
+                          std::ostream& progress) {
+  // Everything is built and checked before the output directory is touched.
   const Seed layer_seed = Seed(config.seed).child(config.layer);
   const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
   const std::unique_ptr<Learner> learner =
       make_learner(config.learner, config.space, layer_seed.child("learner"));
   const YAML::Node resolved = resolved_config(config, learner->settings());
-  const RunDirectory dir{req.out};
+  const RunDirectory dir{out};
 
   Checkpoint cp;
   cp.layer = config.layer;
   cp.learner = learner->name();
   cp.learner_state = learner->state();
-  if (req.resume) {
+  if (resume) {
     cp = check_resumable_run(dir, resolved, config.layer, *learner);
   } else {
     check_new_run_directory(dir);
   }
   ThreadEvaluator evaluator(*task, config.robots);
 
-  if (req.resume) {
+  if (resume) {
     truncate_logs(dir, cp);
   } else {
     std::filesystem::create_directories(dir.root);
@@ -144,7 +149,7 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
   JsonlLog iterations_log(dir.iterations());
   JsonlLog trials_log(dir.trials());
   JsonlLog timings_log(dir.timings());
-  if (req.resume) append_timing(timings_log, {{"resumed_after_iteration", cp.iterations}});
+  if (resume) append_timing(timings_log, {{"resumed_after_iteration", cp.iterations}});
 
   const Clock::time_point start = Clock::now();
   const std::string limit =

@@ -8,6 +8,8 @@
 #include <ostream>
 #include <string>
 
+#include "layered/learn_config.hpp"
+
 namespace laylearn {
 
 struct LearnRequest {
@@ -31,5 +33,10 @@ struct LearnSummary {
 // Bad input of any kind is an InputError thrown before the output directory is created or
 // changed. Files written: docs/run-directory.md.
 LearnSummary run_learning(const LearnRequest& request, std::ostream& progress);
+
+// The same for a config already read (a stack of layers builds each layer's config itself);
+// `config.seed` and `config.robots` are used as they are.
+LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path& out, bool resume,
+                          std::ostream& progress);
 
 }  // namespace laylearn
