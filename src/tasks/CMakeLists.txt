@@ -1,0 +1,5 @@
+add_library(laylearn_tasks
+  acquisition_policy.cpp
+  benchmark_tasks.cpp
+  task_registry.cpp)
+target_link_libraries(laylearn_tasks PUBLIC laylearn_core laylearn_robot PRIVATE laylearn_warnings)
