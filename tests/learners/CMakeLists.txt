@@ -1,0 +1,4 @@
+laylearn_add_tests(learners laylearn_learners)
+# The CMA-ES check against pagmo2's cmaes (Debian libpagmo-dev).
+find_package(Pagmo REQUIRED)
+target_link_libraries(learners_tests PRIVATE Pagmo::pagmo)
