@@ -96,6 +96,9 @@ void Cmaes::tell(std::span<const Evaluated> batch) {
   sigma_ *= std::exp((cs_ / damps_) * (ps_norm / chi_n_ - 1));
   ++generation_;
   decompose();
+  // A run left going after convergence would shrink sigma to a denormal and divide by it next
+  // generation; steps under 1e-12 increments (or over 1e6) mean nothing for a robot anyway.
+  sigma_ = std::clamp(sigma_, 1e-12 / d_.maxCoeff(), 1e6 / d_.maxCoeff());
   pending_.clear();
 }
 
