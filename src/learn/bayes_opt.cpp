@@ -36,7 +36,8 @@ BayesOpt::BayesOpt(const ParameterSpace& space, BayesOptSettings settings, Seed 
         std::swap(perm[static_cast<std::size_t>(k)],
                   perm[rng_.below(static_cast<std::uint64_t>(k) + 1)]);
       }
-      for (int k = 0; k < m; ++k) u(k, i) = (perm[static_cast<std::size_t>(k)] + rng_.uniform01()) / m;
+      for (int k = 0; k < m; ++k)
+        u(k, i) = (perm[static_cast<std::size_t>(k)] + rng_.uniform01()) / m;
     }
     for (int k = 0; k < m; ++k) design_.push_back(from_unit(u.row(k).transpose()));
   }
@@ -44,7 +45,8 @@ BayesOpt::BayesOpt(const ParameterSpace& space, BayesOptSettings settings, Seed 
 
 Eigen::VectorXd BayesOpt::to_unit(const Policy& p) const {
   Eigen::VectorXd u(p.size());
-  for (Eigen::Index i = 0; i < p.size(); ++i) u[i] = width_[i] > 0 ? (p[i] - lo_[i]) / width_[i] : 0;
+  for (Eigen::Index i = 0; i < p.size(); ++i)
+    u[i] = width_[i] > 0 ? (p[i] - lo_[i]) / width_[i] : 0;
   return u;
 }
 
@@ -150,14 +152,23 @@ Eigen::VectorXd BayesOpt::maximise_acquisition(const GaussianProcess& gp, double
 }
 
 std::vector<Candidate> BayesOpt::ask() {
-  pending_.clear();
   std::vector<Candidate> out;
+  // Asking again before telling gives the same batch: the design points it took are not lost
+  // and no acquisition work is redone.
+  if (!pending_.empty()) {
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      out.push_back(
+          make_candidate(pending_[k], k < pending_design_ ? "design" : settings_.acquisition));
+    }
+    return out;
+  }
   const auto t = static_cast<std::size_t>(settings_.policies_per_iteration);
   while (!design_.empty() && pending_.size() < t) {
     pending_.push_back(design_.front());
     design_.erase(design_.begin());
     out.push_back(make_candidate(pending_.back(), "design"));
   }
+  pending_design_ = pending_.size();
   if (pending_.size() == t) return out;
   // Constant liar: each chosen point joins the GP with a made-up score, so the next choice
   // of the batch looks elsewhere; hyperparameters stay those fitted to the real scores.
@@ -197,7 +208,8 @@ void BayesOpt::tell(std::span<const Evaluated> batch) {
   }
   pending_.clear();
   const auto use = gp_points();
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(use.size()), static_cast<Eigen::Index>(space_.size()));
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(use.size()),
+                    static_cast<Eigen::Index>(space_.size()));
   Eigen::VectorXd y(static_cast<Eigen::Index>(use.size()));
   for (std::size_t r = 0; r < use.size(); ++r) {
     x.row(static_cast<Eigen::Index>(r)) = to_unit(xs_[use[r]]).transpose();
@@ -239,6 +251,7 @@ nlohmann::json BayesOpt::state() const {
   s["xs"] = policies_to_json(xs_);
   s["ys"] = ys_;
   s["pending"] = policies_to_json(pending_);
+  s["pending_design"] = pending_design_;
   s["hyper"] = {hyper_.lengthscale, hyper_.signal_var, hyper_.noise_var};
   s["has_hyper"] = has_hyper_;
   s["recommended"] = vector_to_json(recommended_);
@@ -267,6 +280,10 @@ void BayesOpt::restore(const nlohmann::json& s) {
     design_ = std::move(design);
     xs_ = std::move(xs);
     ys_ = std::move(ys);
+    pending_design_ = state_field<std::size_t>(s, "pending_design");
+    if (pending_design_ > pending.size()) {
+      throw std::invalid_argument("learner state: bayes_opt pending_design exceeds the batch");
+    }
     pending_ = std::move(pending);
     hyper_ = {h[0], h[1], h[2]};
     has_hyper_ = has_hyper;
@@ -289,8 +306,9 @@ std::unique_ptr<Learner> make_bayes_opt(const ConfigNode& node, const ParameterS
       setting_count(node, "policies_per_iteration", s.policies_per_iteration, 1);
   s.initial_points = setting_count(node, "initial_points", 0, 0);
   if (s.initial_points != 0 && s.initial_points < s.policies_per_iteration) {
-    node.at("initial_points").fail("0 (automatic) or at least policies_per_iteration (" +
-                                   std::to_string(s.policies_per_iteration) + ")");
+    node.at("initial_points")
+        .fail("0 (automatic) or at least policies_per_iteration (" +
+              std::to_string(s.policies_per_iteration) + ")");
   }
   s.acquisition = setting_choice(node, "acquisition", s.acquisition, {"ei", "ucb"});
   s.ucb_beta = setting_number(node, "ucb_beta", s.ucb_beta, 0, 100);

@@ -46,7 +46,8 @@ class BayesOpt final : public Learner {
   Eigen::VectorXd to_unit(const Policy& p) const;
   Policy from_unit(const Eigen::VectorXd& u) const;
   std::vector<std::size_t> gp_points() const;  // which observations the GP uses
-  GaussianProcess fit(const std::vector<std::size_t>& use, const std::vector<Eigen::VectorXd>& extra_x,
+  GaussianProcess fit(const std::vector<std::size_t>& use,
+                      const std::vector<Eigen::VectorXd>& extra_x,
                       const std::vector<double>& extra_y) const;
   Eigen::VectorXd maximise_acquisition(const GaussianProcess& gp, double incumbent);
 
@@ -58,6 +59,7 @@ class BayesOpt final : public Learner {
   std::vector<Policy> xs_;      // every evaluated policy
   std::vector<double> ys_;
   std::vector<Policy> pending_;
+  std::size_t pending_design_ = 0;  // how many of pending_ came from the initial design
   GpHyper hyper_;
   bool has_hyper_ = false;
   Policy recommended_;

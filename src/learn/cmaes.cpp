@@ -169,11 +169,13 @@ void Cmaes::restore(const nlohmann::json& s) {
   }
 }
 
-std::unique_ptr<Learner> make_cmaes(const ConfigNode& node, const ParameterSpace& space, Seed seed) {
+std::unique_ptr<Learner> make_cmaes(const ConfigNode& node, const ParameterSpace& space,
+                                    Seed seed) {
   node.check_keys({"name", "policies_per_iteration", "sigma0"});
   CmaesSettings s;
   s.policies_per_iteration = setting_count(node, "policies_per_iteration", 0, 0);
-  if (s.policies_per_iteration == 1 || s.policies_per_iteration == 2 || s.policies_per_iteration == 3) {
+  if (s.policies_per_iteration == 1 || s.policies_per_iteration == 2 ||
+      s.policies_per_iteration == 3) {
     node.at("policies_per_iteration").fail("0 (the default 4 + floor(3 ln n)) or at least 4");
   }
   s.sigma0 = setting_number(node, "sigma0", s.sigma0, 0, 1e6, true);

@@ -38,7 +38,7 @@ class Cmaes final : public Learner {
   nlohmann::json state() const override;
   void restore(const nlohmann::json& state) override;
 
-  double sigma() const { return sigma_; }       // in increments
+  double sigma() const { return sigma_; }  // in increments
   int generation() const { return generation_; }
 
  private:

@@ -7,7 +7,8 @@
 namespace laylearn {
 
 namespace {
-// Jitter on the diagonal, in standardised units, so a (near) noise-free fit stays positive definite.
+// Jitter on the diagonal, in standardised units, so a (near) noise-free fit stays positive
+// definite.
 constexpr double kJitter = 1e-8;
 
 double matern52(double r, double lengthscale) {
@@ -36,7 +37,8 @@ Eigen::VectorXd standardise(const Eigen::VectorXd& y, double& mean, double& sd) 
 
 double GaussianProcess::target_sd(const Eigen::VectorXd& y) {
   if (y.size() < 2) return 1;
-  const double sd = std::sqrt((y.array() - y.mean()).square().sum() / static_cast<double>(y.size()));
+  const double sd =
+      std::sqrt((y.array() - y.mean()).square().sum() / static_cast<double>(y.size()));
   return sd > 0 ? sd : 1;
 }
 
@@ -50,7 +52,8 @@ GaussianProcess::GaussianProcess(Eigen::MatrixXd x, const Eigen::VectorXd& y, co
   Eigen::MatrixXd k = hyper_.signal_var * correlation(x_, hyper_.lengthscale);
   k.diagonal().array() += hyper_.noise_var + kJitter;
   llt_.compute(k);
-  if (llt_.info() != Eigen::Success) throw std::runtime_error("GaussianProcess: kernel not positive definite");
+  if (llt_.info() != Eigen::Success)
+    throw std::runtime_error("GaussianProcess: kernel not positive definite");
   alpha_ = llt_.solve(ys);
   const Eigen::MatrixXd l = llt_.matrixL();
   lml_ = -0.5 * ys.dot(alpha_) - l.diagonal().array().log().sum() -

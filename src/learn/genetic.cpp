@@ -10,7 +10,8 @@ namespace laylearn {
 
 Genetic::Genetic(const ParameterSpace& space, GeneticSettings settings, Seed seed)
     : space_(space), settings_(settings), rng_(seed), best_(space.initial()) {
-  if (settings_.mutation_rate < 0) settings_.mutation_rate = 1.0 / static_cast<double>(space.size());
+  if (settings_.mutation_rate < 0)
+    settings_.mutation_rate = 1.0 / static_cast<double>(space.size());
   const Policy x0 = space.initial();
   const Eigen::VectorXd sd = settings_.initial_spread * space.increments();
   population_.push_back(x0);
@@ -64,7 +65,8 @@ void Genetic::tell(std::span<const Evaluated> batch) {
   // (possibly lucky) score is forgotten, so noise cannot keep a poor policy alive.
   std::vector<Policy> next;
   std::vector<std::string> roles;
-  const auto n_elite = std::min<std::size_t>(static_cast<std::size_t>(settings_.elitism), order.size());
+  const auto n_elite =
+      std::min<std::size_t>(static_cast<std::size_t>(settings_.elitism), order.size());
   for (std::size_t k = 0; k < n_elite; ++k) {
     next.push_back(population_[order[k]]);
     roles.push_back("elite");

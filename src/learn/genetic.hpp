@@ -12,14 +12,14 @@
 namespace laylearn {
 
 struct GeneticSettings {
-  int policies_per_iteration = 15;  // the population size t
-  int tournament_size = 2;          // binary tournament (Goldberg & Deb 1991)
+  int policies_per_iteration = 15;    // the population size t
+  int tournament_size = 2;            // binary tournament (Goldberg & Deb 1991)
   std::string crossover = "uniform";  // "uniform" or "blend" (BLX-alpha)
   double crossover_rate = 0.9;
-  double blend_alpha = 0.5;  // Eshelman & Schaffer (1993)
-  double mutation_rate = -1;  // per gene; -1 means 1/n (Baeck 1993)
+  double blend_alpha = 0.5;     // Eshelman & Schaffer (1993)
+  double mutation_rate = -1;    // per gene; -1 means 1/n (Baeck 1993)
   double mutation_scale = 1.0;  // mutation sd = mutation_scale * increment
-  int elitism = 1;              // best individuals copied (and re-evaluated) into the next generation
+  int elitism = 1;  // best individuals copied (and re-evaluated) into the next generation
   double initial_spread = 1.0;  // first generation: initial policy plus N(0, (spread*eps)^2)
 };
 

@@ -23,7 +23,8 @@ nlohmann::json matrix_to_json(const Eigen::MatrixXd& m);  // a list of rows
 Eigen::MatrixXd matrix_from_json(const nlohmann::json& j, Eigen::Index rows, Eigen::Index cols,
                                  const char* what);
 nlohmann::json policies_to_json(const std::vector<Policy>& ps);
-std::vector<Policy> policies_from_json(const nlohmann::json& j, Eigen::Index size, const char* what);
+std::vector<Policy> policies_from_json(const nlohmann::json& j, Eigen::Index size,
+                                       const char* what);
 
 // {"learner": name, "settings": ..., "space": ...}: the part of every state restore() checks.
 nlohmann::json state_header(const std::string& learner, const nlohmann::json& settings,

@@ -29,8 +29,8 @@ Policy offset_vertex(const ParameterSpace& space, const Policy& base, std::size_
 }
 
 const char* phase_name(int phase) {
-  static const char* names[] = {"start", "reflect", "expand", "contract_out", "contract_in",
-                                "rebuild"};
+  static const char* names[] = {"start",        "reflect",     "expand",
+                                "contract_out", "contract_in", "rebuild"};
   return names[phase];
 }
 }  // namespace
@@ -84,8 +84,8 @@ std::vector<Candidate> NelderMead::ask() {
       reflected_ = along(-settings_.reflection, vertices_[worst_]);
       pending_.push_back(reflected_);
       pending_vertices_.push_back(kNone);
-      for (std::size_t k = 0; k < static_cast<std::size_t>(settings_.reevaluate) && k + 1 < r.size();
-           ++k) {
+      for (std::size_t k = 0;
+           k < static_cast<std::size_t>(settings_.reevaluate) && k + 1 < r.size(); ++k) {
         pending_.push_back(vertices_[r[k]]);
         pending_vertices_.push_back(r[k]);
       }
@@ -227,9 +227,12 @@ Policy NelderMead::recommend() const {
 }
 
 nlohmann::json NelderMead::settings() const {
-  return {{"initial_step", settings_.initial_step}, {"reevaluate", settings_.reevaluate},
-          {"restart_below", settings_.restart_below}, {"reflection", settings_.reflection},
-          {"expansion", settings_.expansion},         {"contraction", settings_.contraction},
+  return {{"initial_step", settings_.initial_step},
+          {"reevaluate", settings_.reevaluate},
+          {"restart_below", settings_.restart_below},
+          {"reflection", settings_.reflection},
+          {"expansion", settings_.expansion},
+          {"contraction", settings_.contraction},
           {"shrink", settings_.shrink}};
 }
 

@@ -16,8 +16,8 @@
 namespace laylearn {
 
 struct NelderMeadSettings {
-  double initial_step = 2.0;  // vertex i of the first simplex: initial + initial_step*eps_i*e_i
-  int reevaluate = 1;         // best vertices re-scored with every reflection
+  double initial_step = 2.0;   // vertex i of the first simplex: initial + initial_step*eps_i*e_i
+  int reevaluate = 1;          // best vertices re-scored with every reflection
   double restart_below = 0.1;  // rebuild the simplex around the best vertex when every vertex
                                // lies within this many increments of it (0: never)
   // Nelder & Mead's coefficients, Lagarias et al. (1998) standard values.
@@ -52,8 +52,8 @@ class NelderMead final : public Learner {
   std::vector<double> sums_;
   std::vector<int> counts_;
   Phase phase_ = Phase::start;
-  std::size_t worst_ = 0;             // the vertex the current step tries to replace
-  Policy centroid_, reflected_;       // of the current step
+  std::size_t worst_ = 0;        // the vertex the current step tries to replace
+  Policy centroid_, reflected_;  // of the current step
   double reflected_score_ = 0;
   std::vector<Policy> pending_;
   std::vector<std::size_t> pending_vertices_;  // vertex each pending policy (re)scores, if any

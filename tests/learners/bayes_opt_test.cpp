@@ -49,7 +49,8 @@ TEST(GaussianProcess, MarginalLikelihoodFindsMoreNoiseInNoisierData) {
 TEST(BayesOpt, RecommendsTheBestPosteriorMeanNotTheBestNoisyScore) {
   // One dimension, a 20-point initial design, scores -4 (x - 0.5)^2 plus N(0, 0.3^2).
   const ParameterSpace space({{"x", "", 0.05, 0.05, 0, 1}});
-  auto l = testing::make(make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 20}", space, Seed(3));
+  auto l = testing::make(make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 20}", space,
+                         Seed(3));
   auto* bo = dynamic_cast<BayesOpt*>(l.get());
   const auto asked = l->ask();
   ASSERT_EQ(asked.size(), 20u);
@@ -69,7 +70,8 @@ TEST(BayesOpt, RecommendsTheBestPosteriorMeanNotTheBestNoisyScore) {
   const GaussianProcess gp(x, y, bo->hyper());
   std::size_t best_mean = 0;
   for (Eigen::Index k = 0; k < 20; ++k) {
-    if (gp.mean(x.row(k).transpose()) > gp.mean(x.row(static_cast<Eigen::Index>(best_mean)).transpose())) {
+    if (gp.mean(x.row(k).transpose()) >
+        gp.mean(x.row(static_cast<Eigen::Index>(best_mean)).transpose())) {
       best_mean = static_cast<std::size_t>(k);
     }
   }
@@ -81,7 +83,9 @@ TEST(BayesOpt, RecommendsTheBestPosteriorMeanNotTheBestNoisyScore) {
 
 TEST(BayesOpt, ConstantLiarSpreadsABatch) {
   const ParameterSpace space = testing::uniform_space(2, 0, 1, -5, 5);
-  auto l = testing::make(make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 6, candidates: 300}", space, Seed(2));
+  auto l =
+      testing::make(make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 6, candidates: 300}",
+                    space, Seed(2));
   testing::NoisySphere f{Policy::Constant(2, 1.0), Eigen::VectorXd::Ones(2), 0.1};
   testing::Driver d(f.objective(), Seed(1));
   d.step(*l, space);  // the initial design
@@ -91,6 +95,29 @@ TEST(BayesOpt, ConstantLiarSpreadsABatch) {
       EXPECT_GT((batch[i].values - batch[j].values).norm(), 0.05) << i << " and " << j;
     }
   }
+}
+
+}  // namespace
+}  // namespace laylearn
+
+namespace laylearn {
+namespace {
+
+TEST(BayesOpt, AskingAgainBeforeTellingGivesTheSameBatch) {
+  const ParameterSpace space = testing::uniform_space(2, 0, 1, -5, 5);
+  auto l =
+      testing::make(make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 3, candidates: 50}",
+                    space, Seed(2));
+  const auto design = l->ask();
+  const auto again = l->ask();
+  ASSERT_EQ(again.size(), design.size());
+  for (std::size_t k = 0; k < design.size(); ++k) EXPECT_EQ(again[k].values, design[k].values);
+  std::vector<Evaluated> told;
+  for (const auto& c : again) told.push_back({c, -c.values.squaredNorm()});
+  l->tell(told);
+  const auto chosen = l->ask(), chosen_again = l->ask();
+  for (std::size_t k = 0; k < chosen.size(); ++k)
+    EXPECT_EQ(chosen_again[k].values, chosen[k].values);
 }
 
 }  // namespace

@@ -81,14 +81,16 @@ long pagmo_evaluations(Function f, unsigned n, unsigned seed) {
   const long setup = recorder->evaluations;
   // pagmo's step size is relative to the width of the bounds.
   const double sigma0 = kSigma0 / (2 * kBound);
-  pagmo::algorithm algo{pagmo::cmaes(4000, -1, -1, -1, -1, sigma0, 1e-14, 1e-14, false, false, seed)};
+  pagmo::algorithm algo{
+      pagmo::cmaes(4000, -1, -1, -1, -1, sigma0, 1e-14, 1e-14, false, false, seed)};
   algo.evolve(pop);
   return recorder->first_hit < 0 ? -1 : recorder->first_hit - setup;
 }
 
 long our_evaluations(Function f, int n, std::uint64_t seed) {
   const ParameterSpace space = testing::uniform_space(n, kStart, 1, -kBound, kBound);
-  auto l = make_cmaes(ConfigNode::parse("{name: cmaes, sigma0: 2}", "test.yaml"), space, Seed(seed));
+  auto l =
+      make_cmaes(ConfigNode::parse("{name: cmaes, sigma0: 2}", "test.yaml"), space, Seed(seed));
   long evaluations = 0;
   for (int generation = 0; generation < 4000; ++generation) {
     const auto asked = l->ask();
@@ -134,11 +136,12 @@ TEST_P(CmaesAgainstPagmo, BothConvergeWithEvaluationCountsOfTheSameOrder) {
   EXPECT_GT(ratio, 1 / 3.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Functions, CmaesAgainstPagmo,
-                         ::testing::Values(Case{"sphere", sphere, 5}, Case{"sphere", sphere, 12},
-                                           Case{"ellipsoid", ellipsoid, 5}, Case{"ellipsoid", ellipsoid, 10},
-                                           Case{"rosenbrock", rosenbrock, 5}, Case{"rosenbrock", rosenbrock, 8}),
-                         [](const auto& p) { return std::string(p.param.name) + std::to_string(p.param.n); });
+INSTANTIATE_TEST_SUITE_P(
+    Functions, CmaesAgainstPagmo,
+    ::testing::Values(Case{"sphere", sphere, 5}, Case{"sphere", sphere, 12},
+                      Case{"ellipsoid", ellipsoid, 5}, Case{"ellipsoid", ellipsoid, 10},
+                      Case{"rosenbrock", rosenbrock, 5}, Case{"rosenbrock", rosenbrock, 8}),
+    [](const auto& p) { return std::string(p.param.name) + std::to_string(p.param.n); });
 
 }  // namespace
 }  // namespace laylearn

@@ -9,7 +9,8 @@ namespace {
 TEST(Cmaes, DefaultPopulationIsFourPlusThreeLogN) {
   // lambda = 4 + floor(3 ln n): 8 for n = 5 (3 ln 5 = 4.83), 11 for n = 12 (3 ln 12 = 7.45).
   for (auto [n, lambda] : {std::pair{5, 8u}, std::pair{12, 11u}, std::pair{1, 4u}}) {
-    auto l = testing::make(make_cmaes, "{name: cmaes}", testing::uniform_space(n, 0, 1, -5, 5), Seed(1));
+    auto l =
+        testing::make(make_cmaes, "{name: cmaes}", testing::uniform_space(n, 0, 1, -5, 5), Seed(1));
     EXPECT_EQ(l->ask().size(), lambda) << "n = " << n;
   }
 }

@@ -34,7 +34,8 @@ struct BernoulliCase {
   testing::BernoulliBump f{(Policy(5) << 6, 4, -4, 4, -4).finished(), Eigen::VectorXd::Ones(5)};
 };
 
-double sphere_distance(testing::Factory make, const std::string& yaml, std::uint64_t seed, int budget) {
+double sphere_distance(testing::Factory make, const std::string& yaml, std::uint64_t seed,
+                       int budget) {
   SphereCase c;
   auto l = testing::make(make, yaml, c.space, Seed(seed));
   Driver d(c.f.objective(), Seed(seed + 100));
@@ -42,7 +43,8 @@ double sphere_distance(testing::Factory make, const std::string& yaml, std::uint
   return (l->recommend() - c.f.optimum).norm();
 }
 
-double bernoulli_success(testing::Factory make, const std::string& yaml, std::uint64_t seed, int budget) {
+double bernoulli_success(testing::Factory make, const std::string& yaml, std::uint64_t seed,
+                         int budget) {
   BernoulliCase c;
   auto l = testing::make(make, yaml, c.space, Seed(seed));
   Driver d(c.f.objective(), Seed(seed + 100));
@@ -84,12 +86,15 @@ TEST_P(Converges, OnBinaryRewards) {
 // 0.51-0.64, hill_climb 1.0-1.7 / 0.55-0.75, nelder_mead 0.48-0.68 / 0.53-0.80, genetic
 // 0.72-0.93 / 0.67-0.78, cmaes 0.41-0.47 / 0.82-0.85, bayes_opt (64 and 96) 0.40-0.66 / 0.80-0.87.
 const Expectation kExpectations[] = {
-    {"random_search", make_random_search, "{name: random_search, policies_per_iteration: 8}", 400, 7.5, 400, 0.45},
-    {"hill_climb", make_hill_climb, "{name: hill_climb, policies_per_iteration: 8}", 400, 2.0, 400, 0.5},
+    {"random_search", make_random_search, "{name: random_search, policies_per_iteration: 8}", 400,
+     7.5, 400, 0.45},
+    {"hill_climb", make_hill_climb, "{name: hill_climb, policies_per_iteration: 8}", 400, 2.0, 400,
+     0.5},
     {"nelder_mead", make_nelder_mead, "{name: nelder_mead}", 400, 1.0, 400, 0.5},
     {"genetic", make_genetic, "{name: genetic, policies_per_iteration: 8}", 400, 1.5, 400, 0.6},
     {"cmaes", make_cmaes, "{name: cmaes, policies_per_iteration: 8}", 400, 0.75, 400, 0.8},
-    {"bayes_opt", make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 8, candidates: 250}", 64, 0.8, 96, 0.75},
+    {"bayes_opt", make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 8, candidates: 250}",
+     64, 0.8, 96, 0.75},
 };
 
 INSTANTIATE_TEST_SUITE_P(Learners, Converges, ::testing::ValuesIn(kExpectations),

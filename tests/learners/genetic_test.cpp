@@ -10,7 +10,8 @@ namespace {
 
 TEST(Genetic, KeepsTheEliteUnchangedAndEvaluatesItAgain) {
   const ParameterSpace space = testing::uniform_space(3, 0, 1, -10, 10);
-  auto l = testing::make(make_genetic, "{name: genetic, policies_per_iteration: 6, elitism: 2}", space, Seed(3));
+  auto l = testing::make(make_genetic, "{name: genetic, policies_per_iteration: 6, elitism: 2}",
+                         space, Seed(3));
   const auto first = l->ask();
   ASSERT_EQ(first.size(), 6u);
   EXPECT_EQ(first[0].values, space.initial());
@@ -30,10 +31,11 @@ TEST(Genetic, MutationSdIsTheIncrementTimesTheScale) {
   // One generation from identical parents, no crossover, every gene mutated: the offspring's
   // deviations are N(0, (0.5 * increment)^2), increment 2 for a and 0.1 for b.
   const ParameterSpace space({{"a", "", 0, 2, -100, 100}, {"b", "", 0, 0.1, -100, 100}});
-  auto l = testing::make(make_genetic,
-                         "{name: genetic, policies_per_iteration: 4000, initial_spread: 0, elitism: 0, "
-                         "crossover_rate: 0, mutation_rate: 1, mutation_scale: 0.5}",
-                         space, Seed(8));
+  auto l =
+      testing::make(make_genetic,
+                    "{name: genetic, policies_per_iteration: 4000, initial_spread: 0, elitism: 0, "
+                    "crossover_rate: 0, mutation_rate: 1, mutation_scale: 0.5}",
+                    space, Seed(8));
   const auto first = l->ask();
   std::vector<Evaluated> told;
   for (const auto& c : first) told.push_back({c, 0.0});

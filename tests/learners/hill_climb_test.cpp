@@ -15,7 +15,8 @@ std::vector<Evaluated> scored(const std::vector<Candidate>& asked, std::vector<d
 }
 
 TEST(HillClimb, BatchIsTheCurrentPolicyAndNeighboursOneIncrementAway) {
-  auto l = testing::make(make_hill_climb, "{name: hill_climb, policies_per_iteration: 30}", kSpace, Seed(4));
+  auto l = testing::make(make_hill_climb, "{name: hill_climb, policies_per_iteration: 30}", kSpace,
+                         Seed(4));
   const auto asked = l->ask();
   ASSERT_EQ(asked.size(), 30u);
   EXPECT_EQ(asked[0].values, kSpace.initial());
@@ -29,7 +30,8 @@ TEST(HillClimb, BatchIsTheCurrentPolicyAndNeighboursOneIncrementAway) {
 }
 
 TEST(HillClimb, MovesToTheBestNeighbourOnlyIfItBeatsTheCurrentPolicysFreshScore) {
-  auto l = testing::make(make_hill_climb, "{name: hill_climb, policies_per_iteration: 4}", kSpace, Seed(4));
+  auto l = testing::make(make_hill_climb, "{name: hill_climb, policies_per_iteration: 4}", kSpace,
+                         Seed(4));
   auto asked = l->ask();
   l->tell(scored(asked, {0.5, 0.2, 0.9, 0.4}));
   EXPECT_EQ(l->recommend(), asked[2].values);

@@ -2,6 +2,7 @@
 // of its seed, save and restore everything, resume exactly, refuse what is not its own.
 #include <gtest/gtest.h>
 
+#include "benchmarks.hpp"
 #include "core/errors.hpp"
 #include "learn/bayes_opt.hpp"
 #include "learn/cmaes.hpp"
@@ -9,7 +10,6 @@
 #include "learn/hill_climb.hpp"
 #include "learn/nelder_mead.hpp"
 #include "learn/random_search.hpp"
-#include "benchmarks.hpp"
 
 namespace laylearn {
 namespace {
@@ -28,7 +28,8 @@ struct Kind {
 std::ostream& operator<<(std::ostream& os, const Kind& k) { return os << k.name; }
 
 const Kind kKinds[] = {
-    {"random_search", make_random_search, "{name: random_search, policies_per_iteration: 5, reevaluate_best: true}", true,
+    {"random_search", make_random_search,
+     "{name: random_search, policies_per_iteration: 5, reevaluate_best: true}", true,
      "{name: random_search, policies_per_iteration: 0}"},
     {"hill_climb", make_hill_climb, "{name: hill_climb, policies_per_iteration: 5}", true,
      "{name: hill_climb, step: -1}"},
@@ -44,9 +45,8 @@ const Kind kKinds[] = {
 class EveryLearner : public ::testing::TestWithParam<Kind> {
  protected:
   // Three dimensions; the optimum of the first lies beyond its upper bound so learners press on it.
-  ParameterSpace space_ = ParameterSpace({{"a", "mm", 5, 1, 0, 8},
-                                          {"b", "deg", 0, 2, -10, 10},
-                                          {"c", "", 0.5, 0.05, 0, 1}});
+  ParameterSpace space_ = ParameterSpace(
+      {{"a", "mm", 5, 1, 0, 8}, {"b", "deg", 0, 2, -10, 10}, {"c", "", 0.5, 0.05, 0, 1}});
   Policy optimum_ = (Policy(3) << 10, 4, 0.7).finished();
   testing::Objective objective() const {
     return testing::NoisySphere{optimum_, space_.increments(), 0.5}.objective();
@@ -135,7 +135,8 @@ TEST_P(EveryLearner, ResumesWithABatchInFlight) {
   auto resumed = make(Seed(31));
   resumed->restore(whole->state());
   std::vector<Evaluated> told;
-  for (std::size_t i = 0; i < asked.size(); ++i) told.push_back({asked[i], -static_cast<double>(i)});
+  for (std::size_t i = 0; i < asked.size(); ++i)
+    told.push_back({asked[i], -static_cast<double>(i)});
   whole->tell(told);
   resumed->tell(told);
   EXPECT_TRUE(same_asks(whole->ask(), resumed->ask()));
@@ -150,7 +151,8 @@ TEST_P(EveryLearner, RefusesStateOfAnotherLearnerSpaceOrSettings) {
     auto o = testing::make(other.factory, other.yaml, space_, Seed(1));
     EXPECT_THROW(a->restore(o->state()), std::invalid_argument) << other.name;
   }
-  const ParameterSpace wider({{"a", "mm", 5, 1, 0, 9}, {"b", "deg", 0, 2, -10, 10}, {"c", "", 0.5, 0.05, 0, 1}});
+  const ParameterSpace wider(
+      {{"a", "mm", 5, 1, 0, 9}, {"b", "deg", 0, 2, -10, 10}, {"c", "", 0.5, 0.05, 0, 1}});
   auto w = testing::make(GetParam().factory, GetParam().yaml, wider, Seed(1));
   EXPECT_THROW(w->restore(s), std::invalid_argument);
   nlohmann::json changed = s;
@@ -165,7 +167,8 @@ TEST_P(EveryLearner, RefusesStateOfAnotherLearnerSpaceOrSettings) {
 }
 
 TEST_P(EveryLearner, RefusesUnknownKeysAndBadValues) {
-  EXPECT_THROW(testing::make(GetParam().factory, "{name: x, step_sise: 2}", space_, Seed(1)), InputError);
+  EXPECT_THROW(testing::make(GetParam().factory, "{name: x, step_sise: 2}", space_, Seed(1)),
+               InputError);
   EXPECT_THROW(testing::make(GetParam().factory, GetParam().bad_yaml, space_, Seed(1)), InputError);
   EXPECT_THROW(testing::make(GetParam().factory, "[1, 2]", space_, Seed(1)), InputError);
 }

@@ -50,7 +50,8 @@ TEST(NelderMead, ReflectsExpandsAndReEvaluatesTheBestVertexAsWorkedByHand) {
 TEST(NelderMead, ConvergesOnANoiseFreeQuadratic) {
   const ParameterSpace space = testing::uniform_space(3, 0, 1, -10, 10);
   const Policy optimum = (Policy(3) << 1.3, -2.1, 0.7).finished();
-  auto l = testing::make(make_nelder_mead, "{name: nelder_mead, reevaluate: 0, restart_below: 0}", space, Seed(1));
+  auto l = testing::make(make_nelder_mead, "{name: nelder_mead, reevaluate: 0, restart_below: 0}",
+                         space, Seed(1));
   testing::Driver d([&](const Policy& x, Rng&) { return -(x - optimum).squaredNorm(); }, Seed(2));
   d.run_until(*l, space, 300);
   EXPECT_LT((l->recommend() - optimum).norm(), 1e-3);

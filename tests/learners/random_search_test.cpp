@@ -9,7 +9,8 @@ namespace {
 const ParameterSpace kSpace({{"a", "", 0, 1, -2, 6}, {"b", "", 0.5, 0.1, 0, 1}});
 
 TEST(RandomSearch, SamplesUniformlyWithinTheBoundsAfterTheInitialPolicy) {
-  auto l = testing::make(make_random_search, "{name: random_search, policies_per_iteration: 20000}", kSpace, Seed(5));
+  auto l = testing::make(make_random_search, "{name: random_search, policies_per_iteration: 20000}",
+                         kSpace, Seed(5));
   const auto asked = l->ask();
   EXPECT_EQ(asked[0].values, kSpace.initial());
   double sa = 0, sb = 0, below_quarter = 0;
@@ -32,12 +33,14 @@ std::vector<Evaluated> scored(const std::vector<Candidate>& asked, std::vector<d
 }
 
 TEST(RandomSearch, RecommendsTheBestScoreOrWithReEvaluationTheBestMean) {
-  auto plain = testing::make(make_random_search, "{name: random_search, policies_per_iteration: 3}", kSpace, Seed(5));
+  auto plain = testing::make(make_random_search, "{name: random_search, policies_per_iteration: 3}",
+                             kSpace, Seed(5));
   auto asked = plain->ask();
   plain->tell(scored(asked, {0.1, 0.8, 0.3}));
   EXPECT_EQ(plain->recommend(), asked[1].values);
 
-  auto re = testing::make(make_random_search, "{name: random_search, policies_per_iteration: 3, reevaluate_best: true}",
+  auto re = testing::make(make_random_search,
+                          "{name: random_search, policies_per_iteration: 3, reevaluate_best: true}",
                           kSpace, Seed(5));
   asked = re->ask();
   re->tell(scored(asked, {0.1, 0.8, 0.3}));
