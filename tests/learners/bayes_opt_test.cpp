@@ -122,3 +122,22 @@ TEST(BayesOpt, AskingAgainBeforeTellingGivesTheSameBatch) {
 
 }  // namespace
 }  // namespace laylearn
+
+namespace laylearn {
+namespace {
+
+TEST(BayesOpt, KeepsAskingWithinTheBoundsWhenEveryScoreIsZero) {
+  // Early in ball acquisition every policy may capture nothing: the GP sees constant data.
+  const ParameterSpace space = testing::uniform_space(3, 0, 1, -5, 5);
+  auto l =
+      testing::make(make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 4, candidates: 50}",
+                    space, Seed(6));
+  testing::Driver d([](const Policy&, Rng&) { return 0.0; }, Seed(1));
+  for (int it = 0; it < 4; ++it) {
+    for (const auto& c : d.step(*l, space)) EXPECT_TRUE(space.contains(c.values));
+  }
+  EXPECT_TRUE(space.contains(l->recommend()));
+}
+
+}  // namespace
+}  // namespace laylearn

@@ -39,6 +39,16 @@ double rosenbrock(const std::vector<double>& x) {
 }
 
 constexpr double kTarget = 1e-8;
+
+// Debian's libpagmo is built without AddressSanitizer, and Eigen allocates differently under it
+// (EIGEN_MALLOC_ALREADY_ALIGNED is off when __SANITIZE_ADDRESS__ is defined): Eigen vectors that
+// libpagmo allocates and pagmo's inline destructors free here do not match. Under ASan only our
+// side runs; the comparison itself runs in the release build.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kPagmoUsable = false;
+#else
+constexpr bool kPagmoUsable = true;
+#endif
 constexpr double kStart = 3, kSigma0 = 2, kBound = 10;
 
 // Counts evaluations until the first one below kTarget (shared by pagmo's copies of the problem).
@@ -121,15 +131,14 @@ TEST_P(CmaesAgainstPagmo, BothConvergeWithEvaluationCountsOfTheSameOrder) {
   std::vector<long> ours, theirs;
   for (unsigned seed : {1u, 2u, 3u}) {
     ours.push_back(our_evaluations(c.f, c.n, seed));
-    theirs.push_back(pagmo_evaluations(c.f, static_cast<unsigned>(c.n), seed));
+    if (kPagmoUsable) theirs.push_back(pagmo_evaluations(c.f, static_cast<unsigned>(c.n), seed));
   }
   std::sort(ours.begin(), ours.end());
+  ASSERT_GT(ours[1], 0) << "our CMA-ES did not reach f < 1e-8 on two seeds of three";
+  if (!kPagmoUsable) GTEST_SKIP() << "pagmo's side needs a build without AddressSanitizer";
   std::sort(theirs.begin(), theirs.end());
-  RecordProperty("ours_median", static_cast<int>(ours[1]));
-  RecordProperty("pagmo_median", static_cast<int>(theirs[1]));
   std::printf("%s n=%d: ours %ld %ld %ld, pagmo %ld %ld %ld\n", c.name, c.n, ours[0], ours[1],
               ours[2], theirs[0], theirs[1], theirs[2]);
-  ASSERT_GT(ours[1], 0) << "our CMA-ES did not reach f < 1e-8 on two seeds of three";
   ASSERT_GT(theirs[1], 0) << "pagmo's cmaes did not reach f < 1e-8 on two seeds of three";
   const double ratio = static_cast<double>(ours[1]) / static_cast<double>(theirs[1]);
   EXPECT_LT(ratio, 3.0);
