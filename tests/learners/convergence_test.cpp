@@ -3,6 +3,8 @@
 // far below them, so a learner that does not learn fails.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "benchmarks.hpp"
 #include "learn/bayes_opt.hpp"
 #include "learn/cmaes.hpp"
@@ -96,6 +98,24 @@ const Expectation kExpectations[] = {
     {"bayes_opt", make_bayes_opt, "{name: bayes_opt, policies_per_iteration: 8, candidates: 250}",
      64, 0.8, 96, 0.75},
 };
+
+// Prints the table of docs/learners.md (seeds 1-6, each learner's budgets, and the paper's
+// budget of 64 policies on the binary benchmark). Not run by default; run it with
+//   learners_tests --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_PrintFigures*'
+TEST_P(Converges, DISABLED_PrintFigures) {
+  const auto& e = GetParam();
+  std::printf("%-14s sphere @%d:", e.name.c_str(), e.sphere_budget);
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    std::printf(" %.2f", sphere_distance(e.make, e.yaml, seed, e.sphere_budget));
+  }
+  for (int budget : {64, e.bernoulli_budget}) {
+    std::printf(" | binary @%d:", budget);
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      std::printf(" %.3f", bernoulli_success(e.make, e.yaml, seed, budget));
+    }
+  }
+  std::printf("\n");
+}
 
 INSTANTIATE_TEST_SUITE_P(Learners, Converges, ::testing::ValuesIn(kExpectations),
                          [](const auto& p) { return p.param.name; });
