@@ -4,7 +4,13 @@
 #include <utility>
 
 #include "core/format.hpp"
+#include "learn/bayes_opt.hpp"
+#include "learn/cmaes.hpp"
+#include "learn/genetic.hpp"
+#include "learn/hill_climb.hpp"
+#include "learn/nelder_mead.hpp"
 #include "learn/policy_gradient.hpp"
+#include "learn/random_search.hpp"
 
 namespace laylearn {
 namespace {
@@ -15,6 +21,12 @@ using Factory = std::unique_ptr<Learner> (*)(const ConfigNode&, const ParameterS
 const std::vector<std::pair<std::string, Factory>>& table() {
   static const std::vector<std::pair<std::string, Factory>> t = {
       {"policy_gradient", &make_policy_gradient},
+      {"hill_climb", &make_hill_climb},
+      {"nelder_mead", &make_nelder_mead},
+      {"genetic", &make_genetic},
+      {"cmaes", &make_cmaes},
+      {"bayes_opt", &make_bayes_opt},
+      {"random_search", &make_random_search},
   };
   return t;
 }

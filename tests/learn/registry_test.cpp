@@ -26,7 +26,7 @@ TEST(LearnerRegistry, BuildsThePolicyGradientWithThePapersDefaults) {
                                            {"include_base", true},
                                            {"step_convention", "per_increment"}}));
   EXPECT_EQ(l->ask().size(), 8u);
-  EXPECT_EQ(learner_names(), std::vector<std::string>{"policy_gradient"});
+  EXPECT_EQ(learner_names(), (std::vector<std::string>{"policy_gradient", "hill_climb", "nelder_mead", "genetic", "cmaes", "bayes_opt", "random_search"}));
 }
 
 TEST(LearnerRegistry, ReadsEverySetting) {
@@ -44,7 +44,7 @@ TEST(LearnerRegistry, ReadsEverySetting) {
 TEST(LearnerRegistry, RefusesBadSettingsNamingKeyAndValue) {
   EXPECT_EQ(
       error_of("{name: simplex}"),
-      "c.yaml:1: key 'name': expected one of the learners {policy_gradient}, found 'simplex'");
+      "c.yaml:1: key 'name': expected one of the learners {policy_gradient, hill_climb, nelder_mead, genetic, cmaes, bayes_opt, random_search}, found 'simplex'");
   EXPECT_EQ(
       error_of("{name: policy_gradient, eta: 2}"),
       "c.yaml:1: key 'eta': expected one of the keys {name, policies_per_iteration, step_size, "
