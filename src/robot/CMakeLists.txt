@@ -10,6 +10,7 @@ add_library(laylearn_robot
   gait_params.cpp
   locus.cpp
   walk_engine.cpp
+  gait_file.cpp
   # the senses and the field
   field_geometry.cpp
   head_tracker.cpp

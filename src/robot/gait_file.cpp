@@ -1,0 +1,35 @@
+#include "robot/gait_file.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/config_node.hpp"
+#include "core/policy_file.hpp"
+
+namespace laylearn {
+
+std::string configs_dir() {
+  if (const char* env = std::getenv("LAYLEARN_DATA_DIR"); env != nullptr && *env != '\0')
+    return (std::filesystem::path(env) / "configs").string();
+  return (std::filesystem::path(LAYLEARN_SOURCE_DIR) / "configs").string();
+}
+
+std::string gait_space_path() { return (std::filesystem::path(configs_dir()) / "gait-space.yaml").string(); }
+std::string initial_gait_path() { return (std::filesystem::path(configs_dir()) / "gait-initial.yaml").string(); }
+
+const ParameterSpace& gait_space() {
+  static const ParameterSpace space = [] {
+    ParameterSpace s = ParameterSpace::from_config(ConfigNode::load_file(gait_space_path()));
+    // The space must hold exactly the walk engine's parameters.
+    GaitParams::from_policy(s, s.initial());
+    return s;
+  }();
+  return space;
+}
+
+GaitParams read_gait_file(const std::string& path) {
+  const ParameterSpace& space = gait_space();
+  return GaitParams::from_policy(space, read_policy_file(path, space));
+}
+
+}  // namespace laylearn
