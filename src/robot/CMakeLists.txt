@@ -11,6 +11,8 @@ add_library(laylearn_robot
   locus.cpp
   walk_engine.cpp
   gait_file.cpp
+  pose_filter.cpp
+  walk_measure.cpp
   # the senses and the field
   field_geometry.cpp
   head_tracker.cpp

@@ -4,6 +4,7 @@
 
 #include "core/format.hpp"
 #include "tasks/benchmark_tasks.hpp"
+#include "tasks/gait_traversal.hpp"
 
 namespace laylearn {
 namespace {
@@ -16,6 +17,7 @@ const std::vector<std::pair<std::string, Factory>>& table() {
   static const std::vector<std::pair<std::string, Factory>> t = {
       {"noisy_quadratic", &make_noisy_quadratic},
       {"bernoulli", &make_bernoulli},
+      {"gait_traversal", &make_gait_traversal},
   };
   return t;
 }

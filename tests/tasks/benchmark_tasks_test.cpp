@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/format.hpp"
+
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -98,10 +100,12 @@ TEST(Bernoulli, SuccessProbabilityIsASmoothBumpAtTheOptimum) {
 }
 
 TEST(TaskRegistry, RefusesBadSettingsNamingKeyAndValue) {
-  EXPECT_EQ(task_names(), (std::vector<std::string>{"noisy_quadratic", "bernoulli"}));
+  const std::vector<std::string> names = task_names();
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 2),
+            (std::vector<std::string>{"noisy_quadratic", "bernoulli"}));
   EXPECT_EQ(error_of("{name: rosenbrock}"),
-            "t.yaml:1: key 'name': expected one of the tasks {noisy_quadratic, bernoulli}, found "
-            "'rosenbrock'");
+            "t.yaml:1: key 'name': expected one of the tasks {" + join(names, ", ") +
+                "}, found 'rosenbrock'");
   EXPECT_EQ(error_of("{name: noisy_quadratic, optimum: {x: 0, y: 0}, noise: 1}"),
             "t.yaml:1: key 'noise': expected one of the keys {name, optimum, scale, noise_sd, "
             "seconds_per_trial, "

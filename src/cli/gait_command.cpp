@@ -1,0 +1,115 @@
+// laylearn gait walk | traverse: judging a gait file on its own.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "core/errors.hpp"
+#include "core/format.hpp"
+#include "eval/evaluator.hpp"
+#include "robot/gait_file.hpp"
+#include "robot/walk_measure.hpp"
+#include "tasks/gait_traversal.hpp"
+
+namespace laylearn::cli {
+
+namespace {
+
+struct WalkOptions {
+  std::string gait;
+  double seconds = 10, forward = 1, turn = 0;
+  std::uint64_t seed = 0;
+  bool json = false;
+};
+
+void walk(const WalkOptions& o) {
+  if (!std::isfinite(o.seconds) || o.seconds <= 0 || o.seconds > 3600)
+    throw InputError("<command line>", "--seconds", "a duration in (0, 3600] s", fmt_num(o.seconds));
+  const GaitParams gait = read_gait_file(o.gait);
+  WalkRequest req;
+  req.seconds = o.seconds;
+  req.command = {o.forward, o.turn, 0.0};
+  req.seed = o.seed;
+  const WalkMeasurement m = measure_walk(RobotModel::load(flat_scene_path()), gait, req);
+  nlohmann::json out = {{"speed_mm_s", m.speed_mm_s},
+                        {"fell", m.fell},
+                        {"lateral_drift_mm", m.lateral_drift_mm},
+                        {"heading_change_deg", m.heading_change_deg}};
+  if (o.json) {
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::cout << (m.fell ? "fell after " : "walked ") << fmt_num(m.seconds) << " s: " << m.speed_mm_s
+            << " mm/s forward, drift " << m.lateral_drift_mm << " mm, turned " << m.heading_change_deg
+            << " deg\n";
+}
+
+struct TraverseOptions {
+  std::string gait;
+  int traversals = 3, robots = 1;
+  std::uint64_t seed = 0;
+  bool json = false;
+};
+
+void traverse(const TraverseOptions& o) {
+  if (o.traversals < 1) throw InputError("<command line>", "--traversals", "at least 1", std::to_string(o.traversals));
+  const ParameterSpace& space = gait_space();
+  const GaitParams gait = read_gait_file(o.gait);
+  const ConfigNode node = ConfigNode::parse("{name: gait_traversal}", "<gait traverse>");
+  const auto task = make_gait_traversal(node, space, configs_dir());
+  // Evaluations of 3 traversals, as in learning; evaluation j seeded from Seed(K).child("traverse").child(j).
+  std::vector<EvalJob> jobs;
+  for (int left = o.traversals, j = 0; left > 0; left -= 3, ++j)
+    jobs.push_back({gait.to_policy(space), std::min(3, left), Seed(o.seed).child("traverse").child(static_cast<std::uint64_t>(j))});
+  ThreadEvaluator eval(*task, o.robots);
+  const auto results = eval.evaluate(jobs, nullptr);
+  nlohmann::json speeds = nlohmann::json::array();
+  double sum = 0, robot_s = 0;
+  int falls = 0;
+  for (const auto& r : results) {
+    for (const auto& t : r.trials) {
+      speeds.push_back(t.value);
+      sum += t.value;
+      falls += t.detail.value("fell", false) ? 1 : 0;
+    }
+    robot_s += r.robot_seconds;
+  }
+  const nlohmann::json out = {{"speed_mm_s_mean", sum / static_cast<double>(speeds.size())},
+                              {"speeds_mm_s", speeds},
+                              {"falls", falls},
+                              {"robot_seconds", robot_s}};
+  if (o.json) {
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::cout << speeds.size() << " traversals: mean " << out["speed_mm_s_mean"].get<double>() << " mm/s, "
+            << falls << " falls, " << robot_s << " s of robot time\n";
+}
+
+}  // namespace
+
+void add_gait_commands(CLI::App& app) {
+  auto* gait = app.add_subcommand("gait", "Layer 1: the 12-parameter trot (docs/gait.md)");
+  gait->require_subcommand(1);
+  auto w = std::make_shared<WalkOptions>();
+  auto* walk_cmd = gait->add_subcommand("walk", "Walk a gait on a flat carpet and measure it");
+  walk_cmd->add_option("--gait", w->gait, "Gait file (docs/policy-file.md)")->required();
+  walk_cmd->add_option("--seconds", w->seconds, "Simulated seconds")->capture_default_str();
+  walk_cmd->add_option("--seed", w->seed, "Seed of the small perturbation of the start")->capture_default_str();
+  walk_cmd->add_option("--forward", w->forward, "Forward command in [-1, 1]")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
+  walk_cmd->add_option("--turn", w->turn, "Turn command in [-1, 1] (+ left)")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
+  walk_cmd->add_flag("--json", w->json, "Print JSON");
+  walk_cmd->callback([w] { walk(*w); });
+
+  auto t = std::make_shared<TraverseOptions>();
+  auto* trav = gait->add_subcommand("traverse", "Time a gait over traversals between landmarks (the gait task's own measurement)");
+  trav->add_option("--gait", t->gait, "Gait file (docs/policy-file.md)")->required();
+  trav->add_option("--traversals", t->traversals, "Number of timed traversals")->capture_default_str();
+  trav->add_option("--seed", t->seed, "Seed of the traversals")->capture_default_str();
+  trav->add_option("--robots", t->robots, "Robots walking at once")->check(CLI::Range(1, 64))->capture_default_str();
+  trav->add_flag("--json", t->json, "Print JSON");
+  trav->callback([t] { traverse(*t); });
+}
+
+}  // namespace laylearn::cli

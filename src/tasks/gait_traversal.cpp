@@ -1,0 +1,199 @@
+#include "tasks/gait_traversal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/rng.hpp"
+#include "robot/gait_file.hpp"
+#include "robot/gait_params.hpp"
+#include "robot/localisation.hpp"
+#include "robot/pose_filter.hpp"
+#include "robot/robot.hpp"
+#include "robot/walk_engine.hpp"
+
+namespace laylearn {
+
+namespace {
+constexpr double kRad = std::numbers::pi / 180.0;
+constexpr double kFrame = RobotModel::kFrameSeconds;
+constexpr double kCameraPeriod = 1.0 / 30.0;
+// Where the ball is parked while the gait is learned: a corner, out of every lane.
+constexpr double kBallParkX = 2000, kBallParkY = 1300;
+
+// One robot walking one policy's traversals.
+class TraversalWorker final : public Worker {
+ public:
+  TraversalWorker(const GaitTraversalTask& task, std::shared_ptr<const RobotModel> model)
+      : task_(task), s_(task.settings()), robot_(std::move(model)) {}
+
+  std::vector<TrialOutcome> evaluate(const Policy& policy, int trials, const Seed& seed,
+                                     const TrialCallback& on_trial) override {
+    const GaitParams gait = GaitParams::from_policy(task_.space(), policy);
+    Rng start(seed.child("start"));
+    const double x0 = s_.lane_x_mm + start.normal(0, s_.start_noise_mm);
+    const double y0 = -s_.turnaround_mm + start.normal(0, s_.start_noise_mm);
+    const double h0 = 90 + start.normal(0, s_.start_noise_deg);
+    walk_ = std::make_unique<WalkEngine>(gait);
+    robot_.reset(x0, y0, h0, walk_->stance(default_stance()), kBallParkX, kBallParkY);
+    std::vector<TrialOutcome> out;
+    double direction = 1;
+    for (int k = 0; k < trials; ++k) {
+      out.push_back(traverse(direction, seed.child(static_cast<std::uint64_t>(k)), k > 0));
+      if (on_trial) on_trial(k, out.back());
+      direction = -direction;
+    }
+    return out;
+  }
+
+ private:
+  // One traversal toward the landmark at y = direction * landmark_y. Robot time is measured
+  // from here; the timed stretch is the robot's own measurement from its filtered localisation.
+  TrialOutcome traverse(double direction, const Seed& seed, bool turn_first) {
+    Rng rng = localisation_rng(seed);
+    Localisation loc(robot_.model(), robot_.robot_model().torso_body(), s_.localisation, rng);
+    PoseFilter filter(s_.filter_tau_s);
+    const double t0 = robot_.time_s();
+    double robot_seconds = 0;
+    double next_sample = t0;
+    const double target_x = s_.lane_x_mm, target_y = direction * s_.landmark_y_mm;
+    const auto progress = [&](double y) { return direction * y; };
+    double t_start = -1, t_end = -1, true_start = -1, true_end = -1;
+    bool fell = false, timed_out = false, turning = turn_first, unstable = false;
+    const int warnings0 = robot_.warnings();
+    double covered = 0;
+    const double limit = s_.time_limit_s;
+    for (;;) {
+      const double t = robot_.time_s() - t0;
+      if (robot_.time_s() >= next_sample) {
+        filter.update(loc.estimate(robot_.data()), kCameraPeriod);
+        next_sample += kCameraPeriod;
+        const Pose2D& p = filter.pose();
+        const double p_est = progress(p.y_mm);
+        const double p_true = progress(robot_.torso_pose().y_mm);
+        if (t_start < 0 && p_est >= -s_.timed_half_mm) t_start = t;
+        if (t_start >= 0 && t_end < 0 && p_est >= s_.timed_half_mm) t_end = t;
+        if (true_start < 0 && p_true >= -s_.timed_half_mm) true_start = t;
+        if (true_start >= 0 && true_end < 0 && p_true >= s_.timed_half_mm) true_end = t;
+        if (t_end < 0) covered = std::clamp(p_est + s_.timed_half_mm, 0.0, 2 * s_.timed_half_mm);
+        const double desired = std::atan2(target_y - p.y_mm, target_x - p.x_mm) / kRad;
+        const double err = wrap_deg(desired - p.heading_deg);
+        if (turning && std::abs(err) < 0.5 * s_.turn_in_place_deg) turning = false;
+        if (turning || std::abs(err) > s_.turn_in_place_deg) {
+          walk_->command({0.0, err > 0 ? 1.0 : -1.0, 0.0});
+        } else {
+          walk_->command({1.0, std::clamp(err / s_.steer_gain_deg, -1.0, 1.0), 0.0});
+        }
+        // Done once past the turnaround line beyond the timed stretch.
+        if (t_end >= 0 && p_est >= s_.turnaround_mm) break;
+      }
+      if (t >= limit + (t_end >= 0 ? 5.0 : 0.0)) {
+        timed_out = t_end < 0;
+        break;
+      }
+      walk_->step(robot_);
+      robot_.step_frame();
+      // A simulation that went unstable (MuJoCo warned and reset its state) ends the traversal
+      // like a fall: what it measured after that is not a walk.
+      if (robot_.warnings() > warnings0) unstable = true;
+      if (robot_.fallen() || unstable) {
+        fell = true;
+        break;
+      }
+    }
+    robot_seconds = robot_.time_s() - t0;
+    TrialOutcome o;
+    const double length = 2 * s_.timed_half_mm;
+    const bool finished = t_end > t_start && !unstable;
+    o.value = finished ? length / (t_end - t_start) : (unstable ? 0.0 : covered / limit);
+    o.detail = {{"direction", direction > 0 ? "+y" : "-y"},
+                {"fell", fell},
+                {"timed_out", timed_out},
+                {"unstable", unstable},
+                {"timed_mm", finished ? length : covered},
+                {"clamped_targets", walk_->report().clamped_targets}};
+    if (finished) o.detail["timed_s"] = t_end - t_start;
+    if (true_end >= 0) o.detail["true_speed_mm_s"] = length / (true_end - true_start);
+    if (fell || unstable) {
+      // Picked up and put down at the start of the next traversal, facing its far landmark.
+      const double next = -direction;
+      robot_.reset(s_.lane_x_mm, -next * s_.turnaround_mm, next > 0 ? 90 : -90,
+                   walk_->stance(default_stance()), kBallParkX, kBallParkY);
+      *walk_ = WalkEngine(walk_->gait());
+      robot_seconds += robot_.options().settle_s;
+    }
+    o.robot_seconds = robot_seconds;
+    return o;
+  }
+
+  const GaitTraversalTask& task_;
+  const TraversalSettings& s_;
+  Robot robot_;
+  std::unique_ptr<WalkEngine> walk_;
+};
+}  // namespace
+
+GaitTraversalTask::GaitTraversalTask(ParameterSpace space, TraversalSettings settings)
+    : space_(std::move(space)), settings_(std::move(settings)) {
+  GaitParams::from_policy(space_, space_.initial());  // the space must hold the 12 gait parameters
+  model_ = RobotModel::load(settings_.scene.empty() ? default_scene_path() : settings_.scene);
+}
+
+TraversalSettings read_traversal_settings(const ConfigNode& node, const std::filesystem::path& config_dir) {
+  node.check_keys({"name", "lane_x_mm", "landmark_y_mm", "timed_distance_mm", "turnaround_mm",
+                   "time_limit_s", "steer_gain_deg", "turn_in_place_deg", "start_noise_mm",
+                   "start_noise_deg", "filter_tau_s", "scene", "perception"});
+  TraversalSettings s;
+  const auto positive = [&](const char* key, double fallback) {
+    const double v = node.get_double(key, fallback);
+    if (!(v > 0)) node.at(key).fail("a number > 0");
+    return v;
+  };
+  const auto non_negative = [&](const char* key, double fallback) {
+    const double v = node.get_double(key, fallback);
+    if (v < 0) node.at(key).fail("a number >= 0");
+    return v;
+  };
+  s.lane_x_mm = node.get_double("lane_x_mm", s.lane_x_mm);
+  if (std::abs(s.lane_x_mm) > 2000) node.at("lane_x_mm").fail("a lane on the field, within [-2000, 2000] mm");
+  s.landmark_y_mm = positive("landmark_y_mm", s.landmark_y_mm);
+  s.timed_half_mm = positive("timed_distance_mm", 2 * s.timed_half_mm) / 2;
+  s.turnaround_mm = positive("turnaround_mm", s.turnaround_mm);
+  if (s.turnaround_mm <= s.timed_half_mm || s.turnaround_mm >= 1400) {
+    const std::string why = "a number between half the timed distance (" + std::to_string(s.timed_half_mm) +
+                            ") and 1400 mm (the walls stand at 1450 mm)";
+    if (node.has("turnaround_mm")) node.at("turnaround_mm").fail(why);
+    node.at("timed_distance_mm").fail("a distance shorter than twice turnaround_mm");
+  }
+  s.time_limit_s = positive("time_limit_s", s.time_limit_s);
+  s.steer_gain_deg = positive("steer_gain_deg", s.steer_gain_deg);
+  s.turn_in_place_deg = positive("turn_in_place_deg", s.turn_in_place_deg);
+  s.start_noise_mm = non_negative("start_noise_mm", s.start_noise_mm);
+  s.start_noise_deg = non_negative("start_noise_deg", s.start_noise_deg);
+  s.filter_tau_s = positive("filter_tau_s", s.filter_tau_s);
+  const auto resolve = [&](const std::string& p) {
+    const std::filesystem::path path(p);
+    return (path.is_absolute() ? path : config_dir / path).string();
+  };
+  if (node.has("scene")) s.scene = resolve(node.at("scene").as_string());
+  const std::string perception =
+      node.has("perception") ? resolve(node.at("perception").as_string()) : configs_dir() + "/perception.yaml";
+  s.localisation = load_perception_config(perception).localisation;
+  return s;
+}
+
+std::unique_ptr<Task> make_gait_traversal(const ConfigNode& node, const ParameterSpace& space,
+                                          const std::filesystem::path& config_dir) {
+  TraversalSettings settings = read_traversal_settings(node, config_dir);
+  try {
+    return std::make_unique<GaitTraversalTask>(space, std::move(settings));
+  } catch (const std::invalid_argument& e) {
+    node.fail("a space holding the 12 gait parameters (docs/gait.md)", e.what());
+  }
+}
+
+std::unique_ptr<Worker> GaitTraversalTask::make_worker() const {
+  return std::make_unique<TraversalWorker>(*this, model_);
+}
+
+}  // namespace laylearn
