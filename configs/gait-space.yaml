@@ -1,8 +1,8 @@
 # The 12 gait parameters of Kohl & Stone's trot on the simulated ERS-7 (docs/gait.md), in their
 # units (cm, s). `initial` is the hand-tuned ERS-7 gait of configs/gait-initial.yaml; the
-# increments are Kohl & Stone's (0.35 cm, 0.05 for the ground fraction) except where the ERS-7
-# walk engine's definitions differ (skew multiplier, locus time: see docs/gait.md); the bounds are
-# what the ERS-7's legs can reach without the walk engine clamping most of the locus.
+# increments are Kohl & Stone's (0.35 cm, 0.016 s, 0.05 for the ground fraction) except the skew
+# multiplier's, whose meaning here differs (docs/gait.md, "Increments"); the bounds are chosen
+# (not measured on a robot) to keep loci mostly inside what the ERS-7's legs reach.
 # Every gait file (--gait FILE) is checked against these bounds.
 - {name: front_locus_height, unit: cm, initial: 2.0,  increment: 0.35, lower: 0.5, upper: 4.0}
 - {name: front_locus_x,      unit: cm, initial: 0.5,  increment: 0.35, lower: -2.0, upper: 3.0}
