@@ -1,6 +1,7 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.hpp @ONLY)
 add_executable(laylearn
   main.cpp
+  compare_command.cpp
   learn_command.cpp
   robot_command.cpp
   version_command.cpp)

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   laylearn::cli::add_version_command(app);
   laylearn::cli::add_learn_command(app);
+  laylearn::cli::add_compare_command(app);
   laylearn::cli::add_robot_commands(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,61 @@
+// laylearn compare CONFIG --learners LIST --seeds N --out DIR [--budget-trials T] [--robots R]
+//                  [--final-trials F] [--curve-trials C] [--learners-config FILE] [--resume]
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "layered/comparison.hpp"
+
+namespace laylearn::cli {
+
+void add_compare_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "compare",
+      "Compare learners on one layer: the same trial budget and seeds for each, final scores on "
+      "the same fresh trials, curves, intervals (docs/comparison.md)");
+  struct Options {
+    std::string config, learners, out, learners_config;
+    int seeds = 0;
+    std::optional<std::int64_t> budget_trials;
+    std::optional<int> robots, final_trials, curve_trials;
+    bool resume = false;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("CONFIG", opt->config, "The learn config of the layer (YAML)")->required();
+  cmd->add_option("--learners", opt->learners,
+                  "Learners to compare, comma-separated (e.g. policy_gradient,cmaes)")
+      ->required();
+  cmd->add_option("--seeds", opt->seeds, "Runs per learner, seeds 1..N")->required();
+  cmd->add_option("--out", opt->out, "The comparison directory to create (or continue)")
+      ->required();
+  cmd->add_option("--budget-trials", opt->budget_trials,
+                  "Learning trials per run (default: the config's budget.trials)");
+  cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)");
+  cmd->add_option("--final-trials", opt->final_trials,
+                  "Fresh trials scoring each final recommendation (default: `final_trials`)");
+  cmd->add_option("--curve-trials", opt->curve_trials,
+                  "Fresh trials scoring each point of the curves (default: --final-trials)");
+  cmd->add_option("--learners-config", opt->learners_config,
+                  "A YAML list of learner settings ({name: LEARNER, ...}), used for those named");
+  cmd->add_flag("--resume", opt->resume, "Continue the interrupted comparison in --out");
+  cmd->callback([opt] {
+    CompareRequest request{.config = opt->config,
+                           .learners = split_learner_list(opt->learners),
+                           .seeds = opt->seeds,
+                           .out = opt->out,
+                           .budget_trials = opt->budget_trials,
+                           .robots = opt->robots,
+                           .final_trials = opt->final_trials,
+                           .curve_trials = opt->curve_trials,
+                           .learners_config = std::nullopt,
+                           .resume = opt->resume};
+    if (!opt->learners_config.empty()) request.learners_config = opt->learners_config;
+    const ComparisonFiles files = run_comparison(request, std::cerr);
+    std::cout << "compared " << request.learners.size() << " learners x " << request.seeds
+              << " seeds -> " << files.markdown.string() << ", " << files.json.string() << ", "
+              << files.svg.string() << std::endl;
+  });
+}
+
+}  // namespace laylearn::cli

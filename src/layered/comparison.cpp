@@ -1,0 +1,185 @@
+#include "layered/comparison.hpp"
+
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <streambuf>
+#include <string>
+
+#include "core/atomic_file.hpp"
+#include "core/config_node.hpp"
+#include "core/errors.hpp"
+#include "eval/evaluator.hpp"
+#include "layered/comparison_measure.hpp"
+#include "layered/comparison_plot.hpp"
+#include "layered/comparison_report.hpp"
+#include "layered/learning_run.hpp"
+#include "tasks/task_registry.hpp"
+
+namespace laylearn {
+namespace fs = std::filesystem;
+namespace {
+
+// Puts "[learner seed k/N] " before every line written through it.
+class PrefixedBuf final : public std::streambuf {
+ public:
+  PrefixedBuf(std::ostream& out, std::string prefix) : out_(out), prefix_(std::move(prefix)) {}
+
+ protected:
+  int overflow(int c) override {
+    if (c == traits_type::eof()) return traits_type::not_eof(c);
+    if (at_line_start_) out_ << prefix_;
+    out_.put(static_cast<char>(c));
+    at_line_start_ = c == '\n';
+    return c;
+  }
+  int sync() override {
+    out_.flush();
+    return 0;
+  }
+
+ private:
+  std::ostream& out_;
+  std::string prefix_;
+  bool at_line_start_ = true;
+};
+
+fs::path plan_file(const fs::path& out) { return out / "comparison-plan.yaml"; }
+fs::path run_dir(const fs::path& out, const std::string& learner, int seed) {
+  return out / "runs" / learner / ("seed-" + std::to_string(seed));
+}
+fs::path measure_file(const fs::path& out, const std::string& name, int seed) {
+  return out / "measures" / name / ("seed-" + std::to_string(seed) + ".json");
+}
+
+void check_output_directory(const CompareRequest& r, const ComparePlan& plan) {
+  std::error_code ec;
+  const std::string out = r.out.string();
+  if (r.resume) {
+    if (!fs::is_directory(r.out, ec) || !fs::exists(plan_file(r.out), ec)) {
+      throw InputError(out, "--resume", "a comparison directory to continue",
+                       "no comparison-plan.yaml there");
+    }
+    const ConfigNode saved = ConfigNode::load_file(plan_file(r.out).string());
+    const std::string difference = first_config_difference(saved.yaml(), plan.to_yaml());
+    if (!difference.empty()) {
+      throw InputError(plan_file(r.out).string(), difference,
+                       "the same value as the comparison asked for now (a resumed comparison "
+                       "keeps its config, learners, seeds and budgets)",
+                       "a different value");
+    }
+    return;
+  }
+  if (!fs::exists(r.out, ec)) return;
+  if (!fs::is_directory(r.out, ec)) {
+    throw InputError(out, "--out", "a new or empty directory", "a file that is not a directory");
+  }
+  if (fs::exists(plan_file(r.out), ec)) {
+    throw InputError(out, "--out",
+                     "a new or empty directory (add --resume to continue the comparison in it)",
+                     "a directory that already holds a comparison");
+  }
+  if (!fs::is_empty(r.out, ec)) {
+    throw InputError(out, "--out", "a new or empty directory", "a directory holding other files");
+  }
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The finished run of (learner, seed): run, resumed or left as it is, then measured once.
+RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const fs::path& out,
+                        Evaluator& evaluator, std::ostream& progress) {
+  const std::string& name = plan.learners[l];
+  const RunDirectory dir{run_dir(out, name, seed)};
+  const fs::path measured = measure_file(out, name, seed);
+  if (fs::exists(measured))
+    return RunMeasure::from_json(nlohmann::json::parse(read_text(measured)));
+  PrefixedBuf buf(progress, "[" + name + " seed " + std::to_string(seed) + "/" +
+                                std::to_string(plan.seeds) + "] ");
+  std::ostream prefixed(&buf);
+  if (fs::exists(dir.result())) {
+    prefixed << "finished earlier: " << dir.root.string() << std::endl;
+  } else {
+    // A run killed before its first checkpoint did nothing yet: it starts afresh.
+    const bool started = fs::exists(dir.checkpoint());
+    if (!started) fs::remove_all(dir.root);
+    prefixed << (started ? "resuming " : "learning in ") << dir.root.string() << std::endl;
+    run_learning(plan.run_config(l, seed), dir.root, started, prefixed);
+  }
+  RunMeasure m = measure_run(dir, plan.base.space, evaluator,
+                             fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer),
+                             plan.curve_trials);
+  prefixed << "final score " << m.final_score << "; curve of " << m.curve.size()
+           << " recommendations measured" << std::endl;
+  fs::create_directories(measured.parent_path());
+  write_file_atomically(measured, m.to_json().dump() + "\n");
+  return m;
+}
+
+double initial_score(const ComparePlan& plan, int seed, const fs::path& out, Evaluator& evaluator) {
+  const fs::path measured = measure_file(out, "initial-policy", seed);
+  if (fs::exists(measured)) {
+    return nlohmann::json::parse(read_text(measured)).at("score").get<double>();
+  }
+  const EvalJob job{plan.base.space.initial(), plan.base.final_trials,
+                    fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer)};
+  const double score =
+      evaluator.evaluate(std::span(&job, 1), [](std::size_t, int, const TrialOutcome&) {})[0].score;
+  fs::create_directories(measured.parent_path());
+  write_file_atomically(measured, nlohmann::json{{"score", score}}.dump() + "\n");
+  return score;
+}
+
+}  // namespace
+
+ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) {
+  // Everything is read and checked before the output directory is touched.
+  const ComparePlan plan = make_compare_plan(r);
+  check_output_directory(r, plan);
+  const fs::path gnuplot = find_gnuplot();
+  const std::unique_ptr<Task> task = make_task(plan.base.task, plan.base.space, plan.base.dir());
+
+  if (!r.resume) {
+    fs::create_directories(r.out);
+    write_file_atomically(plan_file(r.out), to_yaml_text(plan.to_yaml()));
+  }
+  ThreadEvaluator evaluator(*task, plan.base.robots);
+
+  ComparisonInput in{.config = r.config.string(),
+                     .layer = plan.base.layer,
+                     .task = task->name(),
+                     .score_unit = task->score_unit(),
+                     .budget_trials = plan.budget_trials,
+                     .trials_per_policy = plan.base.trials_per_policy,
+                     .final_trials = plan.base.final_trials,
+                     .curve_trials = plan.curve_trials,
+                     .initial_scores = {},
+                     .learners = {}};
+  for (std::size_t l = 0; l < plan.learners.size(); ++l) {
+    LearnerOutcome outcome{plan.learners[l], plan.learner_settings[l], {}};
+    for (int seed = 1; seed <= plan.seeds; ++seed) {
+      outcome.runs.push_back(finished_run(plan, l, seed, r.out, evaluator, progress));
+    }
+    in.learners.push_back(std::move(outcome));
+  }
+  for (int seed = 1; seed <= plan.seeds; ++seed) {
+    in.initial_scores.push_back(initial_score(plan, seed, r.out, evaluator));
+  }
+
+  const ComparisonFiles files{r.out / "comparison.json", r.out / "comparison.md",
+                              r.out / "comparison.svg"};
+  const nlohmann::ordered_json c = comparison_json(in);
+  write_file_atomically(files.json, c.dump(2) + "\n");
+  write_file_atomically(files.markdown, comparison_markdown(c));
+  plot_comparison(c, r.out / "plot", files.svg, gnuplot);
+  progress << "comparison written: " << files.json.string() << ", " << files.markdown.string()
+           << ", " << files.svg.string() << std::endl;
+  return files;
+}
+
+}  // namespace laylearn

@@ -1,0 +1,99 @@
+#include "layered/comparison_measure.hpp"
+
+#include <fstream>
+#include <string>
+
+#include "core/config_node.hpp"
+#include "core/errors.hpp"
+
+namespace laylearn {
+
+Seed fresh_trials_seed(std::uint64_t run_seed, const std::string& layer) {
+  return Seed(run_seed).child(layer).child("final");  // as run_learning's final evaluation
+}
+
+RunTrace read_run_trace(const std::filesystem::path& file, const ParameterSpace& space) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "a readable iteration log", "no such file");
+  RunTrace trace;
+  CurvePoint at;
+  std::string line;
+  for (std::int64_t i = 0; std::getline(in, line); ++i) {
+    const std::string where = file.string() + " line " + std::to_string(i + 1);
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("next_base") || !j.contains("policies") ||
+        !j["policies"].is_array()) {
+      throw InputError(where, "", "an iteration record (docs/run-directory.md)", "something else");
+    }
+    if (i == 0) {
+      if (!j.contains("base")) throw InputError(where, "base", "the first base policy", "none");
+      trace.recommendations.push_back(space.from_json(j["base"], where + " base"));
+      trace.points.push_back(at);
+    }
+    for (const auto& policy : j["policies"]) {
+      double seconds = 0;  // summed per policy, then over policies, as run_learning does
+      for (const auto& t : policy.at("trials")) {
+        seconds += t.at("robot_seconds").get<double>();
+        ++at.trials;
+      }
+      at.robot_seconds += seconds;
+    }
+    at.iteration = i + 1;
+    trace.recommendations.push_back(space.from_json(j["next_base"], where + " next_base"));
+    trace.points.push_back(at);
+  }
+  if (trace.recommendations.empty()) {
+    throw InputError(file.string(), "", "at least one iteration", "an empty log");
+  }
+  return trace;
+}
+
+RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, Evaluator& evaluator,
+                       Seed fresh, int curve_trials) {
+  RunTrace trace = read_run_trace(dir.iterations(), space);
+  std::vector<EvalJob> jobs;
+  std::vector<std::size_t> job_of;  // recommendation -> job
+  for (const Policy& p : trace.recommendations) {
+    std::size_t j = 0;
+    while (j < jobs.size() && jobs[j].policy != p) ++j;
+    if (j == jobs.size()) jobs.push_back({p, curve_trials, fresh});
+    job_of.push_back(j);
+  }
+  const std::vector<EvalResult> results =
+      evaluator.evaluate(jobs, [](std::size_t, int, const TrialOutcome&) {});
+  RunMeasure m;
+  m.curve = trace.points;
+  for (std::size_t i = 0; i < m.curve.size(); ++i) m.curve[i].score = results[job_of[i]].score;
+  m.trials = m.curve.back().trials;
+  m.robot_seconds = m.curve.back().robot_seconds;
+  m.final_score = ConfigNode::load_file(dir.result().string()).at("score").as_double();
+  return m;
+}
+
+nlohmann::json RunMeasure::to_json() const {
+  nlohmann::json points = nlohmann::json::array();
+  for (const CurvePoint& p : curve) {
+    points.push_back({{"iteration", p.iteration},
+                      {"trials", p.trials},
+                      {"robot_seconds", p.robot_seconds},
+                      {"score", p.score}});
+  }
+  return {{"final_score", final_score},
+          {"trials", trials},
+          {"robot_seconds", robot_seconds},
+          {"curve", points}};
+}
+
+RunMeasure RunMeasure::from_json(const nlohmann::json& j) {
+  RunMeasure m;
+  m.final_score = j.at("final_score").get<double>();
+  m.trials = j.at("trials").get<std::int64_t>();
+  m.robot_seconds = j.at("robot_seconds").get<double>();
+  for (const auto& p : j.at("curve")) {
+    m.curve.push_back({p.at("iteration").get<std::int64_t>(), p.at("trials").get<std::int64_t>(),
+                       p.at("robot_seconds").get<double>(), p.at("score").get<double>()});
+  }
+  return m;
+}
+
+}  // namespace laylearn

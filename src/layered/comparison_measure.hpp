@@ -1,0 +1,48 @@
+// Measuring the runs of a comparison (docs/comparison.md): each run's recommendations, read from
+// its iteration log, scored on fresh trials that are the same for every learner of a seed.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "core/parameter_space.hpp"
+#include "core/seed.hpp"
+#include "eval/evaluator.hpp"
+#include "layered/comparison_stats.hpp"
+#include "layered/run_directory.hpp"
+
+namespace laylearn {
+
+// The recommendation before the first iteration and after each one, with the learning trials
+// and robot time spent until it was made (scores not yet measured).
+struct RunTrace {
+  std::vector<Policy> recommendations;
+  std::vector<CurvePoint> points;  // aligned with recommendations
+};
+// Throws InputError for a log that is not a run's iterations.jsonl.
+RunTrace read_run_trace(const std::filesystem::path& iterations_file, const ParameterSpace& space);
+
+// A finished run, measured.
+struct RunMeasure {
+  double final_score = 0;   // result.yaml's score: run_learning's final evaluation
+  std::int64_t trials = 0;  // learning trials (the final evaluation not included)
+  double robot_seconds = 0;
+  std::vector<CurvePoint> curve;
+
+  nlohmann::json to_json() const;
+  static RunMeasure from_json(const nlohmann::json& j);  // throws nlohmann::json::exception
+};
+
+// Scores every recommendation of the finished run in `dir` on `curve_trials` trials seeded from
+// `fresh` (a policy recommended more than once is evaluated once: its trials are the same).
+RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, Evaluator& evaluator,
+                       Seed fresh, int curve_trials);
+
+// The fresh-trial seed of a run seed: run_learning's final evaluation seed, which no learning
+// iteration draws from and every learner of the same seed shares.
+Seed fresh_trials_seed(std::uint64_t run_seed, const std::string& layer);
+
+}  // namespace laylearn

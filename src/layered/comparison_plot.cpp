@@ -1,0 +1,138 @@
+#include "layered/comparison_plot.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.hpp"
+#include "core/format.hpp"
+
+namespace laylearn {
+namespace fs = std::filesystem;
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+// Colour-blind-safe (Okabe & Ito 2008), one per learner in list order.
+const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                "#E69F00", "#56B4E9", "#000000", "#F0E442"};
+
+// gnuplot single-quoted strings take everything literally but a doubled quote.
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// The mean curve as a step function (the recommendation holds until the next one), to the end
+// of the budget: columns trials, mean, band low, band high.
+std::string curve_data(const ojson& curve, double budget) {
+  std::ostringstream s;
+  const ojson* last = nullptr;
+  auto row = [&](double x, const ojson& p) {
+    const ojson& ci = p["ci95"];
+    const std::string mean = fmt_num(p["score"].get<double>());
+    s << fmt_num(x) << " " << mean << " " << (ci.is_null() ? mean : fmt_num(ci[0].get<double>()))
+      << " " << (ci.is_null() ? mean : fmt_num(ci[1].get<double>())) << "\n";
+  };
+  for (const ojson& p : curve) {
+    const double x = p["trials"].get<double>();
+    if (last) row(x, *last);
+    row(x, p);
+    last = &p;
+  }
+  if (last && (*last)["trials"].get<double>() < budget) row(budget, *last);
+  return s.str();
+}
+
+void run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string& script) {
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("cannot start gnuplot: fork failed");
+  if (pid == 0) {
+    const int null_out = ::open("/dev/null", O_WRONLY);
+    if (null_out >= 0) ::dup2(null_out, 1);
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    ::execl(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int raw = 0;
+  while (::waitpid(pid, &raw, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("gnuplot: waitpid failed");
+  }
+  if (!WIFEXITED(raw) || WEXITSTATUS(raw) != 0) {
+    throw std::runtime_error("gnuplot failed (" +
+                             (WIFEXITED(raw) ? "exit status " + std::to_string(WEXITSTATUS(raw))
+                                             : "signal " + std::to_string(WTERMSIG(raw))) +
+                             ") on " + (dir / script).string());
+  }
+}
+
+}  // namespace
+
+fs::path find_gnuplot() {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');) {
+    if (d.empty()) continue;
+    const fs::path candidate = fs::path(d) / "gnuplot";
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  throw std::runtime_error(
+      "gnuplot not found on PATH: `laylearn compare` draws comparison.svg with it "
+      "(Debian: apt-get install gnuplot-nox)");
+}
+
+void plot_comparison(const ojson& c, const fs::path& plot_dir, const fs::path& svg,
+                     const fs::path& gnuplot) {
+  fs::create_directories(plot_dir);
+  const double budget = c["budget_trials"].get<double>();
+  const bool bands = c["seeds"].size() > 1;
+  std::ostringstream gp;
+  gp << "# Made by `laylearn compare`; re-plot with: cd " << quoted(plot_dir.string())
+     << " && gnuplot comparison.gp\n"
+     << "set terminal svg size 960,600 font 'sans,13' background rgb 'white'\n"
+     << "set output 'comparison.svg'\n"
+     << "set title "
+     << quoted(c["layer"].get<std::string>() + ": score of the recommended policy (" +
+               (bands ? "mean over seeds, 95% band" : "one seed") + ")")
+     << " noenhanced\n"
+     << "set xlabel 'learning trials'\n"
+     << "set ylabel "
+     << quoted(c["score_unit"].get<std::string>() + " on " +
+               std::to_string(c["curve_trials"].get<int>()) + " fresh trials")
+     << " noenhanced\n"
+     << "set key below noenhanced\nset grid\n"
+     << "set xrange [0:" << fmt_num(budget) << "]\n"
+     << "set style fill transparent solid 0.15 noborder\n";
+  std::vector<std::string> layers;
+  std::size_t i = 0;
+  for (const auto& [name, l] : c["learners"].items()) {
+    const std::string file = name + ".dat";
+    write_file_atomically(plot_dir / file, curve_data(l["curve"], budget));
+    const std::string colour = quoted(kColours[i++ % std::size(kColours)]);
+    if (bands) {
+      layers.push_back(quoted(file) + " using 1:3:4 with filledcurves lc rgb " + colour +
+                       " notitle");
+    }
+    layers.push_back(quoted(file) + " using 1:2 with lines lw 2 lc rgb " + colour + " title " +
+                     quoted(name));
+  }
+  layers.push_back(fmt_num(c["reference"]["score"].get<double>()) +
+                   " with lines dt 2 lw 1 lc rgb 'gray40' title " +
+                   quoted(c["reference"]["learner"].get<std::string>() + "'s final level"));
+  gp << "plot " << join(layers, ", \\\n     ") << "\n";
+  write_file_atomically(plot_dir / "comparison.gp", gp.str());
+  run_gnuplot(gnuplot, plot_dir, "comparison.gp");
+  // gnuplot writes in place; the rename makes the finished plot appear whole.
+  fs::rename(plot_dir / "comparison.svg", svg);
+  fsync_directory(svg.parent_path());
+}
+
+}  // namespace laylearn

@@ -1,0 +1,107 @@
+#include "layered/comparison_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace laylearn {
+namespace {
+
+// P(|T| < t) for Student's t with integer df (Abramowitz & Stegun 26.7.3 and 26.7.4: a finite
+// series in theta = atan(t / sqrt(df))).
+double t_central_probability(double t, int df) {
+  const double theta = std::atan(t / std::sqrt(static_cast<double>(df)));
+  const double c2 = std::cos(theta) * std::cos(theta);
+  const double s = std::sin(theta);
+  if (df % 2 == 0) {
+    double term = 1, sum = 1;
+    for (int k = 2; k <= df - 2; k += 2) {
+      term *= c2 * (k - 1) / k;
+      sum += term;
+    }
+    return s * sum;
+  }
+  if (df == 1) return 2 * theta / std::numbers::pi;
+  double term = std::cos(theta), sum = term;
+  for (int k = 3; k <= df - 2; k += 2) {
+    term *= c2 * (k - 1) / k;
+    sum += term;
+  }
+  return 2 / std::numbers::pi * (theta + s * sum);
+}
+
+double x_of(const CurvePoint& p, CurveAxis axis) {
+  return axis == CurveAxis::trials ? static_cast<double>(p.trials) : p.robot_seconds;
+}
+
+}  // namespace
+
+double student_t_975(int df) {
+  if (df < 1) throw std::invalid_argument("student_t_975: df must be >= 1");
+  // The central probability rises monotonically in t: bisection to double precision.
+  double lo = 0, hi = 1;
+  while (t_central_probability(hi, df) < 0.95) hi *= 2;
+  for (int i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (t_central_probability(mid, df) < 0.95 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+MeanInterval mean_ci95(std::span<const double> values) {
+  if (values.empty()) throw std::invalid_argument("mean_ci95: no values");
+  const auto n = static_cast<double>(values.size());
+  double sum = 0;
+  for (double v : values) sum += v;
+  MeanInterval out{sum / n, std::nullopt};
+  if (values.size() < 2) return out;
+  double ss = 0;
+  for (double v : values) ss += (v - out.mean) * (v - out.mean);
+  const double half =
+      student_t_975(static_cast<int>(values.size()) - 1) * std::sqrt(ss / (n - 1) / n);
+  out.ci95 = Interval{out.mean - half, out.mean + half};
+  return out;
+}
+
+std::vector<MeanCurvePoint> mean_step_curve(std::span<const std::vector<CurvePoint>> runs,
+                                            CurveAxis axis) {
+  if (runs.empty()) throw std::invalid_argument("mean_step_curve: no runs");
+  std::vector<double> xs;
+  for (const auto& run : runs) {
+    if (run.empty() || x_of(run.front(), axis) != 0) {
+      throw std::invalid_argument("mean_step_curve: every run must start at 0");
+    }
+    for (const CurvePoint& p : run) xs.push_back(x_of(p, axis));
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::vector<std::size_t> at(runs.size(), 0);  // each run's current point
+  std::vector<MeanCurvePoint> out;
+  std::vector<double> scores(runs.size());
+  for (double x : xs) {
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      while (at[r] + 1 < runs[r].size() && x_of(runs[r][at[r] + 1], axis) <= x) ++at[r];
+      scores[r] = runs[r][at[r]].score;
+    }
+    const MeanInterval m = mean_ci95(scores);
+    out.push_back({x, m.mean, m.ci95});
+  }
+  return out;
+}
+
+std::optional<double> first_reach(std::span<const MeanCurvePoint> curve, double level) {
+  for (const MeanCurvePoint& p : curve) {
+    if (p.mean >= level) return p.x;
+  }
+  return std::nullopt;
+}
+
+std::optional<CurvePoint> first_reach(std::span<const CurvePoint> curve, double level) {
+  for (const CurvePoint& p : curve) {
+    if (p.score >= level) return p;
+  }
+  return std::nullopt;
+}
+
+}  // namespace laylearn
