@@ -97,11 +97,13 @@ RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const 
   const std::string& name = plan.learners[l];
   const RunDirectory dir{run_dir(out, name, seed)};
   const fs::path measured = measure_file(out, name, seed);
-  if (fs::exists(measured))
-    return RunMeasure::from_json(nlohmann::json::parse(read_text(measured)));
   PrefixedBuf buf(progress, "[" + name + " seed " + std::to_string(seed) + "/" +
                                 std::to_string(plan.seeds) + "] ");
   std::ostream prefixed(&buf);
+  if (fs::exists(measured)) {
+    prefixed << "finished earlier, measured: " << dir.root.string() << std::endl;
+    return RunMeasure::from_json(nlohmann::json::parse(read_text(measured)));
+  }
   if (fs::exists(dir.result())) {
     prefixed << "finished earlier: " << dir.root.string() << std::endl;
   } else {
