@@ -31,9 +31,9 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-// The mean curve as a step function (the recommendation holds until the next one), to the end
-// of the budget: columns trials, mean, band low, band high.
-std::string curve_data(const ojson& curve, double budget) {
+// The mean curve as a step function (the recommendation holds until the next one), drawn on to
+// x_end: columns trials, mean, band low, band high.
+std::string curve_data(const ojson& curve, double x_end) {
   std::ostringstream s;
   const ojson* last = nullptr;
   auto row = [&](double x, const ojson& p) {
@@ -48,7 +48,7 @@ std::string curve_data(const ojson& curve, double budget) {
     row(x, p);
     last = &p;
   }
-  if (last && (*last)["trials"].get<double>() < budget) row(budget, *last);
+  if (last && (*last)["trials"].get<double>() < x_end) row(x_end, *last);
   return s.str();
 }
 
@@ -92,7 +92,8 @@ fs::path find_gnuplot() {
 void plot_comparison(const ojson& c, const fs::path& plot_dir, const fs::path& svg,
                      const fs::path& gnuplot) {
   fs::create_directories(plot_dir);
-  const double budget = c["budget_trials"].get<double>();
+  // A little past the budget, so that a recommendation made at the last trial shows as a level.
+  const double x_end = c["budget_trials"].get<double>() * 1.04;
   const bool bands = c["seeds"].size() > 1;
   std::ostringstream gp;
   gp << "# Made by `laylearn compare`; re-plot with: cd " << quoted(plot_dir.string())
@@ -109,13 +110,13 @@ void plot_comparison(const ojson& c, const fs::path& plot_dir, const fs::path& s
                std::to_string(c["curve_trials"].get<int>()) + " fresh trials")
      << " noenhanced\n"
      << "set key below noenhanced\nset grid\n"
-     << "set xrange [0:" << fmt_num(budget) << "]\n"
+     << "set xrange [0:" << fmt_num(x_end) << "]\n"
      << "set style fill transparent solid 0.15 noborder\n";
   std::vector<std::string> layers;
   std::size_t i = 0;
   for (const auto& [name, l] : c["learners"].items()) {
     const std::string file = name + ".dat";
-    write_file_atomically(plot_dir / file, curve_data(l["curve"], budget));
+    write_file_atomically(plot_dir / file, curve_data(l["curve"], x_end));
     const std::string colour = quoted(kColours[i++ % std::size(kColours)]);
     if (bands) {
       layers.push_back(quoted(file) + " using 1:3:4 with filledcurves lc rgb " + colour +
