@@ -20,6 +20,22 @@ namespace laylearn {
 namespace fs = std::filesystem;
 namespace {
 
+// The comparison's own robots, made when the first measurement needs them (while a run learns,
+// only its own robots exist).
+class LazyEvaluator {
+ public:
+  LazyEvaluator(const Task& task, int robots) : task_(task), robots_(robots) {}
+  Evaluator& get() {
+    if (!evaluator_) evaluator_ = std::make_unique<ThreadEvaluator>(task_, robots_);
+    return *evaluator_;
+  }
+
+ private:
+  const Task& task_;
+  int robots_;
+  std::unique_ptr<ThreadEvaluator> evaluator_;
+};
+
 // Puts "[learner seed k/N] " before every line written through it.
 class PrefixedBuf final : public std::streambuf {
  public:
@@ -93,7 +109,7 @@ std::string read_text(const fs::path& p) {
 
 // The finished run of (learner, seed): run, resumed or left as it is, then measured once.
 RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const fs::path& out,
-                        Evaluator& evaluator, std::ostream& progress) {
+                        LazyEvaluator& evaluator, std::ostream& progress) {
   const std::string& name = plan.learners[l];
   const RunDirectory dir{run_dir(out, name, seed)};
   const fs::path measured = measure_file(out, name, seed);
@@ -113,7 +129,7 @@ RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const 
     prefixed << (started ? "resuming " : "learning in ") << dir.root.string() << std::endl;
     run_learning(plan.run_config(l, seed), dir.root, started, prefixed);
   }
-  RunMeasure m = measure_run(dir, plan.base.space, evaluator,
+  RunMeasure m = measure_run(dir, plan.base.space, evaluator.get(),
                              fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer),
                              plan.curve_trials);
   prefixed << "final score " << m.final_score << "; curve of " << m.curve.size()
@@ -123,7 +139,8 @@ RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const 
   return m;
 }
 
-double initial_score(const ComparePlan& plan, int seed, const fs::path& out, Evaluator& evaluator) {
+double initial_score(const ComparePlan& plan, int seed, const fs::path& out,
+                     LazyEvaluator& evaluator) {
   const fs::path measured = measure_file(out, "initial-policy", seed);
   if (fs::exists(measured)) {
     return nlohmann::json::parse(read_text(measured)).at("score").get<double>();
@@ -131,7 +148,9 @@ double initial_score(const ComparePlan& plan, int seed, const fs::path& out, Eva
   const EvalJob job{plan.base.space.initial(), plan.base.final_trials,
                     fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer)};
   const double score =
-      evaluator.evaluate(std::span(&job, 1), [](std::size_t, int, const TrialOutcome&) {})[0].score;
+      evaluator.get()
+          .evaluate(std::span(&job, 1), [](std::size_t, int, const TrialOutcome&) {})[0]
+          .score;
   fs::create_directories(measured.parent_path());
   write_file_atomically(measured, nlohmann::json{{"score", score}}.dump() + "\n");
   return score;
@@ -150,7 +169,7 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
     fs::create_directories(r.out);
     write_file_atomically(plan_file(r.out), to_yaml_text(plan.to_yaml()));
   }
-  ThreadEvaluator evaluator(*task, plan.base.robots);
+  LazyEvaluator evaluator(*task, plan.base.robots);
 
   ComparisonInput in{.config = r.config.string(),
                      .layer = plan.base.layer,

@@ -156,6 +156,9 @@ TEST_F(CompareCommand, RefusesBadInputBeforeCreatingAnything) {
                                       return s;
                                     }())
                                   .string();
+  const std::string unknown = write("unknown.yaml", "- {name: annealing}\n").string();
+  const std::string twice = write("twice.yaml", "- {name: cmaes}\n- {name: cmaes}\n").string();
+  const std::string bad_setting = write("bad.yaml", "- {name: cmaes, sigma0: -1}\n").string();
   const std::vector<BadCase> cases = {
       {{kBernoulli, "--learners", "policy_gradient,annealing", "--seeds", "2"},
        "one of the learners {policy_gradient, "},
@@ -167,6 +170,12 @@ TEST_F(CompareCommand, RefusesBadInputBeforeCreatingAnything) {
       {{kBernoulli, "--learners", "random_search", "--seeds", "2", "--budget-trials", "100"},
        "at least 180 trials"},
       {{it_only, "--learners", "cmaes", "--seeds", "2"}, "budget.trials"},
+      {{kBernoulli, "--learners", "cmaes", "--seeds", "2", "--learners-config", unknown},
+       "unknown.yaml:1: key '[0].name'"},
+      {{kBernoulli, "--learners", "cmaes", "--seeds", "2", "--learners-config", twice},
+       "'cmaes' again"},
+      {{kBernoulli, "--learners", "cmaes", "--seeds", "2", "--learners-config", bad_setting},
+       "bad.yaml:1: key '[0].sigma0'"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     SCOPED_TRACE(i);
