@@ -1,9 +1,14 @@
 add_library(laylearn_layered
   checkpoint.cpp
+  experiment.cpp
   jsonl_log.cpp
+  layer.cpp
   learn_config.cpp
   learning_run.cpp
-  run_directory.cpp)
+  manifest.cpp
+  run_directory.cpp
+  sha256.cpp
+  stack.cpp)
 target_link_libraries(laylearn_layered
   PUBLIC laylearn_core laylearn_learn laylearn_eval laylearn_tasks
   PRIVATE laylearn_warnings)

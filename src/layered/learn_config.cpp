@@ -69,22 +69,12 @@ std::string diff(const YAML::Node& a, const YAML::Node& b, const std::string& pa
 
 }  // namespace
 
-LearnConfig read_learn_config(const std::filesystem::path& file) {
-  const ConfigNode root = ConfigNode::load_file(file.string());
-  root.check_keys({"layer", "seed", "robots", "task", "space", "space_file", "learner",
-                   "trials_per_policy", "budget", "final_trials"});
-  LearnConfig c{file, "", 1, 1, root.at("task"), ParameterSpace(), root.at("learner"), 1, {}, 1};
+void read_layer_settings(const ConfigNode& root, LearnConfig& c) {
+  c.task = root.at("task");
+  c.learner = root.at("learner");
   c.task.expect_map();
   c.learner.expect_map();
   c.space = read_space(root, c.dir());
-  c.layer = root.get_string("layer", c.task.at("name").as_string());
-  if (c.layer.empty()) root.at("layer").fail("a non-empty layer name");
-  if (auto s = root.get("seed")) {
-    const std::int64_t v = s->as_int();
-    if (v < 0) s->fail("a whole number >= 0");
-    c.seed = static_cast<std::uint64_t>(v);
-  }
-  if (auto r = root.get("robots")) c.robots = bounded_int(*r, 1, 1024);
   c.trials_per_policy = bounded_int(root.at("trials_per_policy"), 1, 1000000);
   const ConfigNode budget = root.at("budget");
   budget.check_keys({"iterations", "trials"});
@@ -95,6 +85,26 @@ LearnConfig read_learn_config(const std::filesystem::path& file) {
   }
   c.final_trials = c.trials_per_policy;
   if (auto f = root.get("final_trials")) c.final_trials = bounded_int(*f, 1, 1000000);
+}
+
+std::uint64_t read_seed(const ConfigNode& node) {
+  const std::int64_t v = node.as_int();
+  if (v < 0) node.fail("a whole number >= 0");
+  return static_cast<std::uint64_t>(v);
+}
+
+int read_robots(const ConfigNode& node) { return bounded_int(node, 1, 1024); }
+
+LearnConfig read_learn_config(const std::filesystem::path& file) {
+  const ConfigNode root = ConfigNode::load_file(file.string());
+  root.check_keys({"layer", "seed", "robots", "task", "space", "space_file", "learner",
+                   "trials_per_policy", "budget", "final_trials"});
+  LearnConfig c{file, "", 1, 1, root.at("task"), ParameterSpace(), root.at("learner"), 1, {}, 1};
+  read_layer_settings(root, c);
+  c.layer = root.get_string("layer", c.task.at("name").as_string());
+  if (c.layer.empty()) root.at("layer").fail("a non-empty layer name");
+  if (auto s = root.get("seed")) c.seed = read_seed(*s);
+  if (auto r = root.get("robots")) c.robots = read_robots(*r);
   return c;
 }
 

@@ -36,6 +36,14 @@ struct LearnConfig {
 // Reads and checks a learn config; every problem is an InputError naming file, key and line.
 LearnConfig read_learn_config(const std::filesystem::path& file);
 
+// Reads what a learn config and a layer of a stack share (task, space or space_file, learner,
+// trials_per_policy, budget, final_trials) from `node` into `config`; `config.file` must be set
+// (relative paths start at its folder). Keys are not checked here: the caller knows which belong.
+void read_layer_settings(const ConfigNode& node, LearnConfig& config);
+// `seed:` (a whole number >= 0) and `robots:` (1 to 1024), as in a learn config.
+std::uint64_t read_seed(const ConfigNode& node);
+int read_robots(const ConfigNode& node);
+
 // The config with every default filled in and the space inline: what config.yaml of a run holds.
 // `learner_settings` (Learner::settings()) supplies the learner's defaults.
 YAML::Node resolved_config(const LearnConfig& config, const nlohmann::json& learner_settings);

@@ -36,7 +36,8 @@ double scaled_sq_distance(const Policy& x, const Policy& centre, const Eigen::Ve
   return ((x - centre).cwiseQuotient(scale)).squaredNorm();
 }
 
-// A positive number for every dimension: one number for all, or a map {name: number}.
+}  // namespace
+
 Eigen::VectorXd per_dimension(const ParameterSpace& space, const ConfigNode& node,
                               const std::string& key, double fallback) {
   Eigen::VectorXd v = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(space.size()), fallback);
@@ -57,7 +58,7 @@ Eigen::VectorXd per_dimension(const ParameterSpace& space, const ConfigNode& nod
   return v.setConstant(d);
 }
 
-BenchmarkTiming read_timing(const ConfigNode& node) {
+BenchmarkTiming read_benchmark_timing(const ConfigNode& node) {
   BenchmarkTiming t;
   t.seconds_per_trial = node.get_double("seconds_per_trial", t.seconds_per_trial);
   if (!(t.seconds_per_trial >= 0)) node.at("seconds_per_trial").fail("a number >= 0");
@@ -66,8 +67,6 @@ BenchmarkTiming read_timing(const ConfigNode& node) {
   t.trial_wall_ms = static_cast<int>(ms);
   return t;
 }
-
-}  // namespace
 
 BenchmarkTask::BenchmarkTask(ParameterSpace space, BenchmarkTiming timing)
     : space_(std::move(space)), timing_(timing) {}
@@ -131,7 +130,7 @@ std::unique_ptr<Task> make_noisy_quadratic(const ConfigNode& node, const Paramet
   Eigen::VectorXd scale = per_dimension(space, node, "scale", 1.0);
   const double noise_sd = node.get_double("noise_sd", 0.0);
   if (!(noise_sd >= 0)) node.at("noise_sd").fail("a number >= 0");
-  return std::make_unique<NoisyQuadratic>(space, optimum, scale, noise_sd, read_timing(node));
+  return std::make_unique<NoisyQuadratic>(space, optimum, scale, noise_sd, read_benchmark_timing(node));
 }
 
 std::unique_ptr<Task> make_bernoulli(const ConfigNode& node, const ParameterSpace& space,
@@ -144,7 +143,7 @@ std::unique_ptr<Task> make_bernoulli(const ConfigNode& node, const ParameterSpac
   const double p_max = node.get_double("p_max", 0.9);
   if (!(p_min >= 0 && p_min <= 1)) node.at("p_min").fail("a probability in [0, 1]");
   if (!(p_max >= p_min && p_max <= 1)) node.at("p_max").fail("a probability in [p_min, 1]");
-  return std::make_unique<BernoulliTask>(space, optimum, width, p_min, p_max, read_timing(node));
+  return std::make_unique<BernoulliTask>(space, optimum, width, p_min, p_max, read_benchmark_timing(node));
 }
 
 }  // namespace laylearn

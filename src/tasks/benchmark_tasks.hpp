@@ -68,6 +68,12 @@ class BernoulliTask final : public BenchmarkTask {
   double p_min_, p_max_;
 };
 
+// Settings every benchmark task reads the same way: `key` is one number > 0 for every dimension or
+// a map {parameter: number > 0} (`fallback` when absent); seconds_per_trial and trial_wall_ms.
+Eigen::VectorXd per_dimension(const ParameterSpace& space, const ConfigNode& node,
+                              const std::string& key, double fallback);
+BenchmarkTiming read_benchmark_timing(const ConfigNode& node);
+
 // Factories for the task registry; `node` is the config's task node (name and settings).
 std::unique_ptr<Task> make_noisy_quadratic(const ConfigNode& node, const ParameterSpace& space,
                                            const std::filesystem::path& config_dir);

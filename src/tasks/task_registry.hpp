@@ -12,10 +12,22 @@
 
 namespace laylearn {
 
+// A lower layer's frozen result that a task accepts (layered learning's interaction, facts
+// section 1): the stack writes the path of the lower layer's result.yaml into the task setting
+// `setting` (e.g. ball acquisition's `gait:`), so a task needs no other way to receive it.
+struct TaskInput {
+  std::string setting;  // the task key that takes the result file's path
+  std::string what;     // what the task does with it (for messages and docs)
+};
+
 // `config_dir` is the folder of the config file: relative paths in the task node start there.
 // Unknown names, unknown keys and bad settings are InputErrors.
 std::unique_ptr<Task> make_task(const ConfigNode& task_node, const ParameterSpace& space,
                                 const std::filesystem::path& config_dir);
 std::vector<std::string> task_names();
+bool is_task(const std::string& name);
+// The lower-layer results task `name` accepts (empty for tasks that stand alone). Throws
+// std::invalid_argument for an unknown task.
+const std::vector<TaskInput>& task_inputs(const std::string& name);
 
 }  // namespace laylearn

@@ -1,0 +1,44 @@
+// laylearn run CONFIG --out DIR [--seed S] [--robots R] [--resume]
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "layered/stack.hpp"
+#include "report/report.hpp"
+
+namespace laylearn::cli {
+
+void add_run_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "run",
+      "Learn a stack of layers bottom-up, each frozen and handed to the layers that use it, then "
+      "write the report (docs/layered-learning.md)");
+  struct Options {
+    std::string config, out;
+    std::optional<std::uint64_t> seed;
+    std::optional<int> robots;
+    bool resume = false;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("CONFIG", opt->config, "The experiment file (YAML)")->required();
+  cmd->add_option("--out", opt->out, "The stack directory to create (or, with --resume, continue)")
+      ->required();
+  cmd->add_option("--seed", opt->seed, "The run seed (overrides the experiment's `seed`)");
+  cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--resume", opt->resume, "Continue the interrupted stack in --out");
+  cmd->callback([opt] {
+    const StackSummary s = run_stack({.config = opt->config,
+                                      .out = opt->out,
+                                      .seed = opt->seed,
+                                      .robots = opt->robots,
+                                      .resume = opt->resume},
+                                     std::cerr);
+    const ReportFiles r = write_report(s.dir, std::cerr);
+    std::cout << "learned " << s.layers.size() << " layers; report: " << r.markdown.string()
+              << std::endl;
+  });
+}
+
+}  // namespace laylearn::cli

@@ -1,0 +1,268 @@
+#include "layered/experiment.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <map>
+#include <set>
+
+#include "core/config_node.hpp"
+#include "core/errors.hpp"
+#include "core/format.hpp"
+#include "core/policy_file.hpp"
+#include "core/seed.hpp"
+#include "learn/registry.hpp"
+#include "tasks/task_registry.hpp"
+
+namespace laylearn {
+namespace fs = std::filesystem;
+namespace {
+
+const std::vector<std::string> kLayerKeys = {
+    "name",   "uses", "task", "space", "space_file", "learner", "trials_per_policy",
+    "budget", "final_trials"};
+
+// Names become folder names (DIR/layers/<name>) and seed labels.
+bool folder_safe(const std::string& s) {
+  if (s.empty() || s.size() > 64 || s == "." || s == "..") return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string setting_names(const std::vector<TaskInput>& inputs) {
+  std::vector<std::string> names;
+  for (const TaskInput& in : inputs) names.push_back(in.setting);
+  return join(names, ", ");
+}
+
+// One entry of `uses:`: a layer name, or {layer: NAME, as: SETTING}.
+LayerUse read_use(const ConfigNode& item, const std::string& task,
+                  const std::vector<TaskInput>& inputs) {
+  LayerUse use;
+  std::optional<ConfigNode> as;
+  if (item.is_map()) {
+    item.check_keys({"layer", "as"});
+    use.layer = item.at("layer").as_string();
+    as = item.get("as");
+  } else {
+    use.layer = item.as_string();
+  }
+  if (inputs.empty()) {
+    item.fail("no use: task '" + task + "' takes no lower-layer results",
+              "a use of layer '" + use.layer + "'");
+  }
+  if (as) {
+    use.setting = as->as_string();
+    for (const TaskInput& in : inputs) {
+      if (in.setting == use.setting) return use;
+    }
+    as->fail("a setting through which task '" + task + "' takes a lower-layer result: one of {" +
+             setting_names(inputs) + "}");
+  }
+  for (const TaskInput& in : inputs) {
+    if (in.setting == use.layer) use.setting = in.setting;
+  }
+  if (use.setting.empty() && inputs.size() == 1) use.setting = inputs[0].setting;
+  if (use.setting.empty()) {
+    item.fail("{layer: " + use.layer + ", as: SETTING} with SETTING one of {" +
+                  setting_names(inputs) + "} (task '" + task + "' takes several results)",
+              "a bare layer name");
+  }
+  return use;
+}
+
+// Kahn's algorithm taking the earliest-listed ready layer first; what is left is on a cycle.
+std::vector<std::size_t> training_order(const std::vector<Layer>& layers,
+                                        const std::vector<ConfigNode>& nodes) {
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < layers.size(); ++i) index[layers[i].name] = i;
+  std::vector<std::size_t> order;
+  std::vector<bool> done(layers.size(), false);
+  while (order.size() < layers.size()) {
+    bool progressed = false;
+    for (std::size_t i = 0; i < layers.size() && !progressed; ++i) {
+      if (done[i]) continue;
+      bool ready = true;
+      for (const LayerUse& u : layers[i].uses) ready = ready && done[index.at(u.layer)];
+      if (ready) {
+        done[i] = progressed = true;
+        order.push_back(i);
+      }
+    }
+    if (progressed) continue;
+    // Walk the uses from a remaining layer until a layer repeats: that loop is the cycle.
+    std::size_t at = 0;
+    while (done[at]) ++at;
+    std::vector<std::size_t> path;
+    std::set<std::size_t> seen;
+    while (!seen.contains(at)) {
+      seen.insert(at);
+      path.push_back(at);
+      for (const LayerUse& u : layers[at].uses) {
+        if (!done[index.at(u.layer)]) {
+          at = index.at(u.layer);
+          break;
+        }
+      }
+    }
+    std::vector<std::string> cycle;
+    bool in = false;
+    for (std::size_t p : path) {
+      in = in || p == at;
+      if (in) cycle.push_back(layers[p].name);
+    }
+    cycle.push_back(layers[at].name);
+    nodes[at].at("uses").fail("layers that do not depend on this one (a stack is trained bottom-up)",
+                              "a cycle: " + join(cycle, " uses "));
+  }
+  return order;
+}
+
+// Stand-in lower results live in a fresh temporary folder for the length of the check.
+class TempFolder {
+ public:
+  TempFolder() {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() / ("laylearn-check-" + std::to_string(::getpid()) + "-" +
+                                         std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+}  // namespace
+
+Experiment read_experiment(const fs::path& file) {
+  const ConfigNode root = ConfigNode::load_file(file.string());
+  root.check_keys({"seed", "robots", "layers"});
+  Experiment e;
+  e.file = file;
+  if (auto s = root.get("seed")) e.seed = read_seed(*s);
+  if (auto r = root.get("robots")) e.robots = read_robots(*r);
+  const ConfigNode list = root.at("layers");
+  if (!list.is_list() || list.items().empty()) list.fail("a list of one or more layers");
+  std::vector<Layer> layers;
+  std::vector<ConfigNode> nodes;
+  std::map<std::string, std::size_t> index;
+  for (const ConfigNode& node : list.items()) {
+    node.expect_map();
+    node.check_keys(kLayerKeys);
+    Layer layer{node.at("name").as_string(),
+                LearnConfig{file, "", 1, 1, node.at("task"), ParameterSpace(), node.at("learner"),
+                            1, {}, 1},
+                {}};
+    if (!folder_safe(layer.name)) {
+      node.at("name").fail("a layer name of letters, digits, '_', '-' or '.' (a folder name)");
+    }
+    if (index.contains(layer.name)) {
+      node.at("name").fail("a name no other layer has",
+                           "'" + layer.name + "' again (also layer " +
+                               std::to_string(index[layer.name] + 1) + ")");
+    }
+    index[layer.name] = layers.size();
+    layer.config.file = file;
+    layer.config.layer = layer.name;
+    read_layer_settings(node, layer.config);
+    const ConfigNode task_name = layer.config.task.at("name");
+    if (!is_task(task_name.as_string())) {
+      task_name.fail("one of the tasks {" + join(task_names(), ", ") + "}");
+    }
+    layers.push_back(std::move(layer));
+    nodes.push_back(node);
+  }
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto uses = nodes[i].get("uses");
+    if (!uses) continue;
+    if (!uses->is_list()) uses->fail("a list of lower layer names");
+    const std::string task = layers[i].config.task.at("name").as_string();
+    const std::vector<TaskInput>& inputs = task_inputs(task);
+    std::set<std::string> settings;
+    for (const ConfigNode& item : uses->items()) {
+      LayerUse use = read_use(item, task, inputs);
+      if (!index.contains(use.layer)) {
+        item.fail("the name of a layer of this file {" +
+                      join([&] {
+                        std::vector<std::string> n;
+                        for (const Layer& l : layers) n.push_back(l.name);
+                        return n;
+                      }(),
+                           ", ") +
+                      "}",
+                  "'" + use.layer + "'");
+      }
+      if (use.layer == layers[i].name) {
+        item.fail("a lower layer", "the layer itself (a cycle: " + use.layer + " uses itself)");
+      }
+      if (!settings.insert(use.setting).second) {
+        item.fail("one result per setting", "a second result for '" + use.setting + "'");
+      }
+      if (layers[i].config.task.has(use.setting)) {
+        layers[i].config.task.at(use.setting)
+            .fail("no '" + use.setting + "' (uses: hands this setting the result of layer '" +
+                  use.layer + "')");
+      }
+      layers[i].uses.push_back(use);
+    }
+  }
+  for (std::size_t i : training_order(layers, nodes)) e.layers.push_back(layers[i]);
+  return e;
+}
+
+YAML::Node check_experiment(const Experiment& e) {
+  const TempFolder stand_ins;
+  std::map<std::string, fs::path> results;
+  std::map<std::string, const Layer*> by_name;
+  YAML::Node resolved(YAML::NodeType::Map);
+  resolved["seed"] = std::to_string(e.seed);
+  resolved["robots"] = std::to_string(e.robots);
+  YAML::Node layers(YAML::NodeType::Sequence);
+  for (const Layer& layer : e.layers) {
+    const Seed seed = Seed(e.seed).child(layer.name);
+    const auto learner = make_learner(layer.config.learner, layer.config.space, seed.child("learner"));
+    const LearnConfig c = with_inputs(layer, results);
+    const auto task = make_task(c.task, c.space, c.dir());
+    // What the layers above will be handed in its place until it has learned.
+    const fs::path stand_in = stand_ins.path() / (layer.name + ".yaml");
+    write_policy_file(stand_in, c.space, c.space.initial(),
+                      {{"task", task->name()}, {"layer", layer.name}, {"stand_in", "initial policy"}});
+    results[layer.name] = stand_in;
+
+    YAML::Node out(YAML::NodeType::Map);
+    out["name"] = layer.name;
+    YAML::Node uses(YAML::NodeType::Sequence);
+    for (const LayerUse& u : layer.uses) {
+      YAML::Node entry(YAML::NodeType::Map);
+      entry["layer"] = u.layer;
+      entry["as"] = u.setting;
+      entry.SetStyle(YAML::EmitterStyle::Flow);
+      uses.push_back(entry);
+    }
+    out["uses"] = uses;
+    const YAML::Node full = resolved_config(c, learner->settings());
+    for (const auto& kv : full) {
+      const std::string key = kv.first.Scalar();
+      if (key == "layer" || key == "seed" || key == "robots") continue;
+      out[key] = kv.second;
+    }
+    for (const LayerUse& u : layer.uses) out["task"].remove(u.setting);
+    layers.push_back(out);
+  }
+  resolved["layers"] = layers;
+  return resolved;
+}
+
+}  // namespace laylearn

@@ -1,0 +1,91 @@
+#include "layered/manifest.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+
+namespace laylearn {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+constexpr const char* kFormat = "laylearn stack manifest 1";
+
+LayerStatus status_from(const std::string& s, const std::string& file) {
+  for (LayerStatus v : {LayerStatus::pending, LayerStatus::running, LayerStatus::finished}) {
+    if (to_string(v) == s) return v;
+  }
+  throw InputError(file, "layers[].status", "pending, running or finished", "'" + s + "'");
+}
+
+}  // namespace
+
+std::string to_string(LayerStatus s) {
+  switch (s) {
+    case LayerStatus::pending: return "pending";
+    case LayerStatus::running: return "running";
+    case LayerStatus::finished: return "finished";
+  }
+  return "?";
+}
+
+ManifestLayer* Manifest::find(const std::string& name) {
+  for (ManifestLayer& l : layers) {
+    if (l.name == name) return &l;
+  }
+  return nullptr;
+}
+
+void write_manifest(const std::filesystem::path& file, const Manifest& m) {
+  ojson layers = ojson::array();
+  for (const ManifestLayer& l : m.layers) {
+    ojson uses = ojson::array();
+    for (const LayerUse& u : l.uses) uses.push_back({{"layer", u.layer}, {"as", u.setting}});
+    layers.push_back({{"name", l.name},
+                      {"task", l.task},
+                      {"learner", l.learner},
+                      {"uses", uses},
+                      {"status", to_string(l.status)},
+                      {"dir", l.dir()},
+                      {"result", l.result()},
+                      {"result_sha256", l.result_sha256 ? ojson(*l.result_sha256) : ojson()}});
+  }
+  const ojson j = {{"format", kFormat}, {"experiment", "experiment.yaml"}, {"layers", layers}};
+  write_file_atomically(file, j.dump(2) + "\n");
+}
+
+Manifest read_manifest(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw InputError(file.string(), "", "a readable manifest", "no such file or no permission");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  const auto j = nlohmann::json::parse(text.str(), nullptr, false);
+  const std::string f = file.string();
+  if (j.is_discarded() || !j.is_object()) throw InputError(f, "", "a JSON object", "something else");
+  if (j.value("format", "") != kFormat) throw InputError(f, "format", kFormat, "something else");
+  Manifest m;
+  try {
+    for (const auto& l : j.at("layers")) {
+      ManifestLayer ml;
+      ml.name = l.at("name").get<std::string>();
+      ml.task = l.at("task").get<std::string>();
+      ml.learner = l.at("learner").get<std::string>();
+      for (const auto& u : l.at("uses")) {
+        ml.uses.push_back({u.at("layer").get<std::string>(), u.at("as").get<std::string>()});
+      }
+      ml.status = status_from(l.at("status").get<std::string>(), f);
+      if (!l.at("result_sha256").is_null()) ml.result_sha256 = l.at("result_sha256").get<std::string>();
+      m.layers.push_back(std::move(ml));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(f, "layers", "the layers of a stack manifest", std::string("a bad entry: ") + e.what());
+  }
+  return m;
+}
+
+}  // namespace laylearn

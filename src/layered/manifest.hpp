@@ -1,0 +1,38 @@
+// DIR/manifest.json of a stack run (docs/layered-learning.md): the layers in training order, what
+// each has got to, and a SHA-256 of every frozen result. Written atomically at every change.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "layered/layer.hpp"
+
+namespace laylearn {
+
+enum class LayerStatus { pending, running, finished };
+std::string to_string(LayerStatus s);
+
+struct ManifestLayer {
+  std::string name;
+  std::string task;
+  std::string learner;
+  std::vector<LayerUse> uses;
+  LayerStatus status = LayerStatus::pending;
+  std::optional<std::string> result_sha256;  // set once finished
+  // Paths relative to the stack directory.
+  std::string dir() const { return "layers/" + name; }
+  std::string result() const { return dir() + "/result.yaml"; }
+};
+
+struct Manifest {
+  std::vector<ManifestLayer> layers;
+  ManifestLayer* find(const std::string& name);
+};
+
+void write_manifest(const std::filesystem::path& file, const Manifest& m);
+// A missing, unreadable or malformed manifest is an InputError naming the file and key.
+Manifest read_manifest(const std::filesystem::path& file);
+
+}  // namespace laylearn

@@ -1,0 +1,161 @@
+#include "report/run_reader.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+
+#include "core/config_node.hpp"
+#include "core/errors.hpp"
+
+namespace laylearn {
+namespace fs = std::filesystem;
+namespace {
+
+using json = nlohmann::json;
+
+std::vector<json> read_jsonl(const fs::path& file) {
+  std::vector<json> out;
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  for (long n = 1; std::getline(in, line); ++n) {
+    const json j = json::parse(line, nullptr, false);
+    // A run killed mid-line leaves a partial last line; the checkpoint never counts it.
+    if (j.is_discarded()) {
+      if (in.peek() == EOF) break;
+      throw InputError(file.string(), "", "a JSON object on line " + std::to_string(n),
+                       "a line that is not JSON");
+    }
+    out.push_back(j);
+  }
+  return out;
+}
+
+std::vector<double> trial_values(const json& trials) {
+  std::vector<double> v;
+  for (const json& t : trials) v.push_back(t.at("value").get<double>());
+  return v;
+}
+
+}  // namespace
+
+LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
+                       const std::string& status) {
+  LayerReport r;
+  r.name = name;
+  r.status = status;
+  r.dir = layer_dir;
+  if (!fs::exists(layer_dir / "config.yaml")) return r;  // not begun
+  const ConfigNode config = ConfigNode::load_file((layer_dir / "config.yaml").string());
+  r.task = config.at("task").at("name").as_string();
+  r.learner = config.at("learner").at("name").as_string();
+  for (const ConfigNode& d : config.at("space").items()) {
+    r.policy.push_back({d.at("name").as_string(), d.get_string("unit", ""),
+                        d.at("initial").as_double(), std::nullopt});
+  }
+  const std::vector<json> trials = read_jsonl(layer_dir / "trials.jsonl");
+  std::vector<double> all, final_values;
+  for (const json& t : trials) {
+    all.push_back(t.at("value").get<double>());
+    if (t.at("iteration") == "final") final_values.push_back(all.back());
+  }
+  r.binary = !all.empty() && all_binary(all);
+
+  const fs::path result = layer_dir / "result.yaml";
+  if (fs::exists(result)) {
+    const ConfigNode res = ConfigNode::load_file(result.string());
+    for (PolicyRow& row : r.policy) row.final_value = res.at("policy").at(row.name).as_double();
+    r.score_unit = res.get_string("score_unit", "");
+    r.iterations = res.get_int("iterations", 0);
+    r.trials = res.get_int("trials", 0);
+    r.robot_seconds = res.get_double("robot_seconds", 0);
+    if (!final_values.empty()) {
+      r.final_score = ScoreEstimate{res.at("score").as_double(),
+                                    static_cast<long>(final_values.size()),
+                                    interval95(final_values, r.binary)};
+    }
+    r.status = "finished";
+  }
+  for (const json& it : read_jsonl(layer_dir / "iterations.jsonl")) {
+    const json& policies = it.at("policies");
+    CurvePoint p;
+    p.iteration = it.at("iteration").get<long>();
+    std::vector<double> values;
+    for (const json& pol : policies) {
+      if (pol.at("values") == it.at("base")) {
+        p.source = "base";
+        p.score = pol.at("score").get<double>();
+        values = trial_values(pol.at("trials"));
+        break;
+      }
+    }
+    if (p.source.empty() && !policies.empty()) {
+      p.source = "batch mean";
+      double sum = 0;
+      for (const json& pol : policies) {
+        sum += pol.at("score").get<double>();
+        const auto v = trial_values(pol.at("trials"));
+        values.insert(values.end(), v.begin(), v.end());
+      }
+      p.score = sum / static_cast<double>(policies.size());
+    }
+    p.trials = static_cast<long>(values.size());
+    p.ci95 = interval95(values, r.binary);
+    r.curve.push_back(p);
+    if (r.status != "finished") {
+      r.iterations = p.iteration + 1;
+      for (const json& pol : policies) {
+        for (const json& t : pol.at("trials")) {
+          ++r.trials;
+          r.robot_seconds += t.at("robot_seconds").get<double>();
+        }
+      }
+    }
+  }
+  if (fs::exists(layer_dir / "traces.jsonl")) r.traces.push_back(layer_dir / "traces.jsonl");
+  if (fs::is_directory(layer_dir / "traces")) {
+    std::vector<fs::path> found;
+    for (const auto& f : fs::directory_iterator(layer_dir / "traces")) {
+      if (f.path().extension() == ".jsonl") found.push_back(f.path());
+    }
+    std::sort(found.begin(), found.end());
+    r.traces.insert(r.traces.end(), found.begin(), found.end());
+  }
+  return r;
+}
+
+RunReport read_run(const fs::path& dir) {
+  RunReport run;
+  run.dir = dir;
+  const fs::path manifest = dir / "manifest.json";
+  try {
+    if (fs::exists(manifest)) {
+      run.kind = "stack";
+      std::ifstream in(manifest, std::ios::binary);
+      const json m = json::parse(in);
+      const ConfigNode experiment = ConfigNode::load_file((dir / "experiment.yaml").string());
+      run.seed = experiment.at("seed").as_int();
+      for (const json& l : m.at("layers")) {
+        LayerReport r = read_layer(dir / l.at("dir").get<std::string>(),
+                                   l.at("name").get<std::string>(), l.at("status").get<std::string>());
+        for (const json& u : l.at("uses")) {
+          r.uses.push_back(u.at("as").get<std::string>() + " <- " + u.at("layer").get<std::string>());
+        }
+        run.layers.push_back(std::move(r));
+      }
+    } else if (fs::exists(dir / "config.yaml")) {
+      run.kind = "learn";
+      const ConfigNode config = ConfigNode::load_file((dir / "config.yaml").string());
+      run.seed = config.at("seed").as_int();
+      run.layers.push_back(read_layer(dir, config.at("layer").as_string(), "running"));
+    } else {
+      throw InputError(dir.string(), "", "a run directory (manifest.json or config.yaml)",
+                       fs::is_directory(dir) ? "neither" : "no such directory");
+    }
+  } catch (const json::exception& e) {
+    throw InputError(dir.string(), "", "run files that parse", std::string("a bad file: ") + e.what());
+  }
+  return run;
+}
+
+}  // namespace laylearn

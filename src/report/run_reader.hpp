@@ -1,0 +1,63 @@
+// Reading what learning left on disk (docs/run-directory.md, docs/layered-learning.md) into the
+// numbers a report shows. Reads files only: a stack directory (manifest.json) or the directory of
+// one `laylearn learn` run.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/statistics.hpp"
+
+namespace laylearn {
+
+struct PolicyRow {
+  std::string name, unit;
+  double initial = 0;
+  std::optional<double> final_value;  // none while the layer has no result
+};
+
+// One point of a learning curve: the iteration's base policy's score when the base was among the
+// evaluated policies (the paper's include-base batches), else the mean of the batch.
+struct CurvePoint {
+  long iteration = 0;  // 0-based, as logged
+  double score = 0;
+  std::string source;  // "base" or "batch mean"
+  long trials = 0;     // trials behind the score
+  std::optional<Interval> ci95;
+};
+
+struct ScoreEstimate {
+  double value = 0;
+  long trials = 0;
+  std::optional<Interval> ci95;
+};
+
+struct LayerReport {
+  std::string name, status;  // status: pending, running or finished
+  std::filesystem::path dir;
+  std::string task, learner, score_unit;
+  std::vector<std::string> uses;  // "setting <- layer"
+  bool binary = false;            // every trial value 0 or 1: success rates, Wilson intervals
+  std::vector<PolicyRow> policy;
+  std::optional<ScoreEstimate> final_score;  // the final evaluation of the learned policy
+  long iterations = 0, trials = 0;           // trials of the whole run, final ones included
+  double robot_seconds = 0;
+  std::vector<CurvePoint> curve;
+  std::vector<std::filesystem::path> traces;  // traces.jsonl and traces/*.jsonl of the layer
+};
+
+struct RunReport {
+  std::filesystem::path dir;
+  std::string kind;  // "stack" or "learn"
+  std::optional<long long> seed;
+  std::vector<LayerReport> layers;  // in training order
+};
+
+// Throws InputError for a directory that is not a run, or a file in it that cannot be read.
+RunReport read_run(const std::filesystem::path& dir);
+LayerReport read_layer(const std::filesystem::path& layer_dir, const std::string& name,
+                       const std::string& status);
+
+}  // namespace laylearn
