@@ -1,0 +1,40 @@
+// A two-layer benchmark stack for the stack tests: the top layer's optimum is the bottom
+// layer's learned policy moved by (1, 0) (shifted_quadratic, docs/benchmark-tasks.md).
+#pragma once
+
+#include <string>
+
+namespace laylearn::testing {
+
+inline std::string two_layer_experiment(int trial_wall_ms = 0, int iterations = 8) {
+  const std::string ms = std::to_string(trial_wall_ms), it = std::to_string(iterations);
+  return R"(seed: 5
+robots: 2
+layers:
+  - name: base
+    task: {name: noisy_quadratic, optimum: {a: 3, b: -2}, noise_sd: 0.5, trial_wall_ms: )" +
+         ms + R"(}
+    space:
+      - {name: a, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: b, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, include_base: true}
+    trials_per_policy: 2
+    budget: {iterations: )" +
+         it + R"(}
+    final_trials: 20
+  - name: top
+    uses: [base]
+    task: {name: shifted_quadratic, offset: {x: 1}, shift: {x: a, y: b}, noise_sd: 0.5, trial_wall_ms: )" +
+         ms + R"(}
+    space:
+      - {name: x, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, include_base: true}
+    trials_per_policy: 2
+    budget: {iterations: )" +
+         it + R"(}
+    final_trials: 20
+)";
+}
+
+}  // namespace laylearn::testing
