@@ -1,0 +1,196 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <thread>
+
+#include "../layered/run_fixture.hpp"
+#include "../layered/stack_fixture.hpp"
+#include "run_program.hpp"
+
+namespace laylearn {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_program;
+
+std::vector<std::string> sorted_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+class RunCommand : public testing::TempDirTest {
+ protected:
+  testing::Finished run(const std::string& config, const std::string& out,
+                        const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"run", config, "--out", (dir_ / out).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_program(args, (dir_ / ("log-" + out)).string());
+  }
+  // Waits until `file` holds `needle` `count` times (the run's progress on disk).
+  void wait_for(const fs::path& file, const std::string& needle, int count) {
+    for (int waited = 0; waited < 30000; ++waited) {
+      const std::string text = read(file);
+      int n = 0;
+      for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+      if (n >= count) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    FAIL() << "never saw " << needle << " in " << file;
+  }
+};
+
+TEST_F(RunCommand, RunsATwoLayerStackEndToEndToAReport) {
+  const auto cfg = write("two.yaml", testing::two_layer_experiment()).string();
+  const auto f = run(cfg, "out");
+  ASSERT_EQ(f.status, 0) << f.err;
+  const auto base_at = f.err.find("layer 1/2 'base': task noisy_quadratic, learner policy_gradient\n");
+  const auto top_at = f.err.find("layer 2/2 'top': task shifted_quadratic");
+  ASSERT_NE(base_at, std::string::npos) << f.err;
+  ASSERT_NE(top_at, std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("iteration 8/8: base score ", base_at), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("iteration 1/8: base score ", top_at), std::string::npos) << f.err;
+  EXPECT_EQ(f.out, "learned 2 layers; report: " + (dir_ / "out/report.md").string() + "\n");
+  const auto report = nlohmann::json::parse(read(dir_ / "out/report.json"));
+  for (const char* layer : {"base", "top"}) {
+    const auto& l = report["layers"][layer];
+    EXPECT_EQ(l["status"], "finished") << layer;
+    EXPECT_EQ(l["curve"].size(), 8u) << layer;
+    EXPECT_EQ(l["trials"], 8 * 8 * 2 + 20) << layer;
+    EXPECT_EQ(l["final_score"]["interval"], "t") << layer;
+    EXPECT_TRUE(fs::exists(dir_ / "out/plots" / (std::string(layer) + ".svg"))) << layer;
+  }
+  EXPECT_EQ(report["layers"]["top"]["uses"][0], "lower <- base");
+  const std::string md = read(dir_ / "out/report.md");
+  EXPECT_NE(md.find("## Layer 2: top"), std::string::npos) << md;
+  EXPECT_NE(md.find("![learning curve of top](plots/top.svg)"), std::string::npos) << md;
+  // A stack directory is never overwritten.
+  const auto again = run(cfg, "out");
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("already holds a stack run"), std::string::npos) << again.err;
+}
+
+TEST_F(RunCommand, AStackKilledInEitherLayerOrBetweenResumesToTheSameResultsAndReport) {
+  const auto cfg = write("two.yaml", testing::two_layer_experiment(2)).string();
+  ASSERT_EQ(run(cfg, "whole").status, 0);
+  struct Point {
+    std::string name;
+    fs::path file;  // relative to the run
+    std::string needle;
+    int count;
+  };
+  const std::vector<Point> points = {
+      {"lower", "layers/base/iterations.jsonl", "\n", 3},
+      {"between", "manifest.json", "\"finished\"", 1},
+      {"upper", "layers/top/iterations.jsonl", "\n", 3},
+  };
+  for (const Point& p : points) {
+    const std::string out = "killed-" + p.name;
+    const std::string log = (dir_ / ("log-" + out)).string();
+    const pid_t pid = testing::start_program({"run", cfg, "--out", (dir_ / out).string()}, log);
+    wait_for(dir_ / out / p.file, p.needle, p.count);
+    ::kill(pid, SIGKILL);
+    ASSERT_EQ(testing::wait_program(pid, log).status, -SIGKILL) << p.name << ": finished first";
+    ASSERT_FALSE(fs::exists(dir_ / out / "report.json")) << p.name;
+    // Where the kill landed: the lower layer unfinished, or frozen with the upper one unfinished.
+    EXPECT_EQ(fs::exists(dir_ / out / "layers/base/result.yaml"), p.name != "lower") << p.name;
+    EXPECT_FALSE(fs::exists(dir_ / out / "layers/top/result.yaml")) << p.name;
+    const auto resumed = run(cfg, out, {"--resume"});
+    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
+    for (const std::string file :
+         {"experiment.yaml", "manifest.json", "report.json", "layers/base/result.yaml",
+          "layers/top/result.yaml", "layers/base/iterations.jsonl", "layers/top/iterations.jsonl",
+          "layers/base/config.yaml"}) {
+      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
+    }
+    // The upper layer's config names the lower result by its path in this stack's directory.
+    EXPECT_EQ(replaced(read(dir_ / out / "layers/top/config.yaml"), out + "/", "whole/"),
+              read(dir_ / "whole/layers/top/config.yaml"))
+        << p.name;
+    for (const std::string layer : {"base", "top"}) {
+      EXPECT_EQ(sorted_lines(read(dir_ / out / "layers" / layer / "trials.jsonl")),
+                sorted_lines(read(dir_ / "whole/layers" / layer / "trials.jsonl")))
+          << p.name << ": " << layer;
+    }
+  }
+}
+
+TEST_F(RunCommand, RefusesBadExperimentsWithStatusTwoAMessageAndNoDirectory) {
+  const std::string good = testing::two_layer_experiment();
+  struct Case {
+    const char* what;
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases = {
+      {"cycle", "  - name: base\n    task: {name: noisy_quadratic, optimum: {a: 3, b: -2}",
+       "  - name: base\n    uses: [top]\n    task: {name: shifted_quadratic, shift: {a: x}",
+       "a cycle: base uses top uses base"},
+      {"unknown layer", "uses: [base]", "uses: [basis]", "the name of a layer of this file"},
+      {"unknown task", "name: shifted_quadratic", "name: shifted_cubic", "one of the tasks {"},
+      {"unknown learner", "learner: {name: policy_gradient", "learner: {name: simplex",
+       "layers[0].learner.name"},
+      {"a uses the task cannot take", "  - name: base\n", "  - name: base\n    uses: [top]\n",
+       "task 'noisy_quadratic' takes no lower-layer results"},
+      {"duplicate name", "name: top", "name: base", "a name no other layer has"},
+  };
+  for (const Case& c : cases) {
+    std::string text = good;
+    ASSERT_NE(text.find(c.from), std::string::npos) << c.what;
+    text.replace(text.find(c.from), c.from.size(), c.to);
+    const auto cfg = write("bad.yaml", text).string();
+    const auto f = run(cfg, "never");
+    EXPECT_EQ(f.status, 2) << c.what << ": " << f.err;
+    EXPECT_NE(f.err.find("laylearn: error: " + cfg), std::string::npos) << c.what << ": " << f.err;
+    EXPECT_NE(f.err.find(c.message), std::string::npos) << c.what << ": " << f.err;
+    EXPECT_FALSE(fs::exists(dir_ / "never")) << c.what;
+  }
+}
+
+TEST_F(RunCommand, ReportsALearnRunAndReplaysChosenTrials) {
+  const auto cfg = write("one.yaml", R"(layer: b
+task: {name: bernoulli, optimum: {x: 1}}
+space:
+  - {name: x, initial: 0, increment: 0.5, lower: -5, upper: 5}
+learner: {name: policy_gradient, policies_per_iteration: 4}
+trials_per_policy: 6
+budget: {iterations: 3}
+final_trials: 30
+)");
+  ASSERT_EQ(run_program({"learn", cfg.string(), "--out", (dir_ / "b").string()},
+                        (dir_ / "log-learn").string())
+                .status,
+            0);
+  const std::string trace =
+      (fs::path(LAYLEARN_SOURCE_DIR) / "tests/report/data/acquisition-trace.jsonl").string();
+  auto f = run_program({"report", (dir_ / "b").string(), "--replay", trace, "--trials", "2"},
+                       (dir_ / "log-report").string());
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_EQ(f.out, "report: " + (dir_ / "b/report.md").string() + "\n");
+  EXPECT_NE(f.err.find("replay of 1 trial(s)"), std::string::npos) << f.err;
+  const auto report = nlohmann::json::parse(read(dir_ / "b/report.json"));
+  EXPECT_EQ(report["layers"]["b"]["binary"], true);
+  EXPECT_EQ(report["layers"]["b"]["final_score"]["interval"], "wilson");
+  EXPECT_TRUE(fs::exists(dir_ / "b/replay.html"));
+  f = run_program({"report", (dir_ / "b").string(), "--replay", trace, "--trials", "9"},
+                  (dir_ / "log-report2").string());
+  EXPECT_EQ(f.status, 2);
+  EXPECT_NE(f.err.find("numbered 0 to 2"), std::string::npos) << f.err;
+  f = run_program({"report", (dir_ / "nowhere").string()}, (dir_ / "log-report3").string());
+  EXPECT_EQ(f.status, 2);
+}
+
+}  // namespace
+}  // namespace laylearn
