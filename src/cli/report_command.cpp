@@ -25,8 +25,9 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("DIR", opt->dir, "A directory written by `laylearn run` or `laylearn learn`")
       ->required();
   cmd->add_option("--replay", opt->replay, "Acquisition trace files (JSONL) to replay");
-  cmd->add_option("--trials", opt->trials, "The trials to replay, e.g. 0,3,5-7 (default: all, "
-                                           "up to 24)");
+  cmd->add_option("--trials", opt->trials,
+                  "The trials to replay, e.g. 0,3,5-7 (default: all, "
+                  "up to 24)");
   cmd->callback([opt] {
     std::optional<std::vector<long>> trials;
     if (opt->trials) {
@@ -43,7 +44,8 @@ void add_report_command(CLI::App& app) {
       if (!std::filesystem::is_directory(opt->dir)) {
         throw InputError(opt->dir, "DIR", "a run directory", "no such directory");
       }
-      const std::size_t n = write_replay(traces, trials, replay_file, traces.front().filename().string());
+      const std::size_t n =
+          write_replay(traces, trials, replay_file, traces.front().filename().string());
       std::cerr << "replay of " << n << " trial(s): " << replay_file.string() << "\n";
     }
     const ReportFiles r = write_report(opt->dir, std::cerr);

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kLayerKeys = {
-    "name",   "uses", "task", "space", "space_file", "learner", "trials_per_policy",
+    "name",   "uses",        "task", "space", "space_file", "learner", "trials_per_policy",
     "budget", "final_trials"};
 
 // Names become folder names (DIR/layers/<name>) and seed labels.
@@ -116,8 +116,9 @@ std::vector<std::size_t> training_order(const std::vector<Layer>& layers,
       if (in) cycle.push_back(layers[p].name);
     }
     cycle.push_back(layers[at].name);
-    nodes[at].at("uses").fail("layers that do not depend on this one (a stack is trained bottom-up)",
-                              "a cycle: " + join(cycle, " uses "));
+    nodes[at].at("uses").fail(
+        "layers that do not depend on this one (a stack is trained bottom-up)",
+        "a cycle: " + join(cycle, " uses "));
   }
   return order;
 }
@@ -127,8 +128,8 @@ class TempFolder {
  public:
   TempFolder() {
     static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() / ("laylearn-check-" + std::to_string(::getpid()) + "-" +
-                                         std::to_string(counter++));
+    path_ = fs::temp_directory_path() /
+            ("laylearn-check-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -161,17 +162,18 @@ Experiment read_experiment(const fs::path& file) {
   for (const ConfigNode& node : list.items()) {
     node.expect_map();
     node.check_keys(kLayerKeys);
-    Layer layer{node.at("name").as_string(),
-                LearnConfig{file, "", 1, 1, node.at("task"), ParameterSpace(), node.at("learner"),
-                            1, {}, 1},
-                {}};
+    Layer layer{
+        node.at("name").as_string(),
+        LearnConfig{
+            file, "", 1, 1, node.at("task"), ParameterSpace(), node.at("learner"), 1, {}, 1},
+        {}};
     if (!folder_safe(layer.name)) {
       node.at("name").fail("a layer name of letters, digits, '_', '-' or '.' (a folder name)");
     }
     if (index.contains(layer.name)) {
-      node.at("name").fail("a name no other layer has",
-                           "'" + layer.name + "' again (also layer " +
-                               std::to_string(index[layer.name] + 1) + ")");
+      node.at("name").fail(
+          "a name no other layer has",
+          "'" + layer.name + "' again (also layer " + std::to_string(index[layer.name] + 1) + ")");
     }
     index[layer.name] = layers.size();
     layer.config.file = file;
@@ -195,12 +197,13 @@ Experiment read_experiment(const fs::path& file) {
       LayerUse use = read_use(item, task, inputs);
       if (!index.contains(use.layer)) {
         item.fail("the name of a layer of this file {" +
-                      join([&] {
-                        std::vector<std::string> n;
-                        for (const Layer& l : layers) n.push_back(l.name);
-                        return n;
-                      }(),
-                           ", ") +
+                      join(
+                          [&] {
+                            std::vector<std::string> n;
+                            for (const Layer& l : layers) n.push_back(l.name);
+                            return n;
+                          }(),
+                          ", ") +
                       "}",
                   "'" + use.layer + "'");
       }
@@ -211,7 +214,8 @@ Experiment read_experiment(const fs::path& file) {
         item.fail("one result per setting", "a second result for '" + use.setting + "'");
       }
       if (layers[i].config.task.has(use.setting)) {
-        layers[i].config.task.at(use.setting)
+        layers[i]
+            .config.task.at(use.setting)
             .fail("no '" + use.setting + "' (uses: hands this setting the result of layer '" +
                   use.layer + "')");
       }
@@ -232,13 +236,15 @@ YAML::Node check_experiment(const Experiment& e) {
   YAML::Node layers(YAML::NodeType::Sequence);
   for (const Layer& layer : e.layers) {
     const Seed seed = Seed(e.seed).child(layer.name);
-    const auto learner = make_learner(layer.config.learner, layer.config.space, seed.child("learner"));
+    const auto learner =
+        make_learner(layer.config.learner, layer.config.space, seed.child("learner"));
     const LearnConfig c = with_inputs(layer, results);
     const auto task = make_task(c.task, c.space, c.dir());
     // What the layers above will be handed in its place until it has learned.
     const fs::path stand_in = stand_ins.path() / (layer.name + ".yaml");
-    write_policy_file(stand_in, c.space, c.space.initial(),
-                      {{"task", task->name()}, {"layer", layer.name}, {"stand_in", "initial policy"}});
+    write_policy_file(
+        stand_in, c.space, c.space.initial(),
+        {{"task", task->name()}, {"layer", layer.name}, {"stand_in", "initial policy"}});
     results[layer.name] = stand_in;
 
     YAML::Node out(YAML::NodeType::Map);

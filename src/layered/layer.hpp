@@ -28,6 +28,7 @@ struct Layer {
 // The layer's learn config with each used lower layer's result file written into its task
 // setting. `results` maps layer names to their result files. The experiment's YAML tree is
 // shared, so this changes the setting in place: call it again to hand over another file.
-LearnConfig with_inputs(const Layer& layer, const std::map<std::string, std::filesystem::path>& results);
+LearnConfig with_inputs(const Layer& layer,
+                        const std::map<std::string, std::filesystem::path>& results);
 
 }  // namespace laylearn

@@ -25,9 +25,12 @@ LayerStatus status_from(const std::string& s, const std::string& file) {
 
 std::string to_string(LayerStatus s) {
   switch (s) {
-    case LayerStatus::pending: return "pending";
-    case LayerStatus::running: return "running";
-    case LayerStatus::finished: return "finished";
+    case LayerStatus::pending:
+      return "pending";
+    case LayerStatus::running:
+      return "running";
+    case LayerStatus::finished:
+      return "finished";
   }
   return "?";
 }
@@ -66,7 +69,8 @@ Manifest read_manifest(const std::filesystem::path& file) {
   text << in.rdbuf();
   const auto j = nlohmann::json::parse(text.str(), nullptr, false);
   const std::string f = file.string();
-  if (j.is_discarded() || !j.is_object()) throw InputError(f, "", "a JSON object", "something else");
+  if (j.is_discarded() || !j.is_object())
+    throw InputError(f, "", "a JSON object", "something else");
   if (j.value("format", "") != kFormat) throw InputError(f, "format", kFormat, "something else");
   Manifest m;
   try {
@@ -79,11 +83,13 @@ Manifest read_manifest(const std::filesystem::path& file) {
         ml.uses.push_back({u.at("layer").get<std::string>(), u.at("as").get<std::string>()});
       }
       ml.status = status_from(l.at("status").get<std::string>(), f);
-      if (!l.at("result_sha256").is_null()) ml.result_sha256 = l.at("result_sha256").get<std::string>();
+      if (!l.at("result_sha256").is_null())
+        ml.result_sha256 = l.at("result_sha256").get<std::string>();
       m.layers.push_back(std::move(ml));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(f, "layers", "the layers of a stack manifest", std::string("a bad entry: ") + e.what());
+    throw InputError(f, "layers", "the layers of a stack manifest",
+                     std::string("a bad entry: ") + e.what());
   }
   return m;
 }

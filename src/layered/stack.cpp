@@ -46,15 +46,17 @@ Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& reso
                                const Experiment& e) {
   std::error_code ec;
   if (!fs::is_directory(dir.root, ec) || !fs::exists(dir.experiment(), ec)) {
-    throw InputError(dir.root.string(), "--resume", "a stack run directory to resume",
-                     fs::is_directory(dir.root, ec) ? "no experiment.yaml in it" : "no such directory");
+    throw InputError(
+        dir.root.string(), "--resume", "a stack run directory to resume",
+        fs::is_directory(dir.root, ec) ? "no experiment.yaml in it" : "no such directory");
   }
   const ConfigNode saved = ConfigNode::load_file(dir.experiment().string());
   const std::string difference = first_config_difference(saved.yaml(), resolved);
   if (!difference.empty()) {
-    throw InputError(dir.experiment().string(), difference,
-                     "the same value as the experiment given now (a resumed stack keeps its config)",
-                     "a different value");
+    throw InputError(
+        dir.experiment().string(), difference,
+        "the same value as the experiment given now (a resumed stack keeps its config)",
+        "a different value");
   }
   const Manifest fresh = fresh_manifest(e);
   // Killed between experiment.yaml and the first manifest: nothing has started.
@@ -118,7 +120,8 @@ Experiment read_experiment(const StackRequest& req) {
   if (req.seed) e.seed = *req.seed;
   if (req.robots) {
     if (*req.robots < 1 || *req.robots > 1024) {
-      throw InputError("", "--robots", "a whole number from 1 to 1024", std::to_string(*req.robots));
+      throw InputError("", "--robots", "a whole number from 1 to 1024",
+                       std::to_string(*req.robots));
     }
     e.robots = *req.robots;
   }

@@ -21,8 +21,10 @@ namespace {
 std::string quoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "''";
-    else if (c != '\n') out += c;
+    if (c == '\'')
+      out += "''";
+    else if (c != '\n')
+      out += c;
   }
   return out + "'";
 }
@@ -62,8 +64,8 @@ std::string gnuplot_script(const Plot& plot, const fs::path& svg) {
       g << "\n";
     }
     g << "EOD\n";
-    std::string style = bars ? (s.connect ? "yerrorlines" : "yerrorbars")
-                             : (s.connect ? "linespoints" : "points");
+    std::string style =
+        bars ? (s.connect ? "yerrorlines" : "yerrorbars") : (s.connect ? "linespoints" : "points");
     parts.push_back("$s" + std::to_string(i) + " using 1:2" + (bars ? ":3:4" : "") + " with " +
                     style + " pointtype 7 pointsize 0.8 linewidth 1.5 title " + quoted(s.title));
   }

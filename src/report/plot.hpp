@@ -25,7 +25,7 @@ struct Plot {
   std::string title, x_label, y_label;
   std::vector<PlotSeries> series;
   std::optional<std::pair<double, double>> y_range;  // e.g. [0, 1] for success rates
-  int width = 720, height = 440;                      // SVG size in pixels
+  int width = 720, height = 440;                     // SVG size in pixels
 };
 
 // gnuplot could not be run or failed; what() says why.

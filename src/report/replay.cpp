@@ -27,17 +27,22 @@ json frame_row(const TraceFrame& f) {
 
 json replay_data(const std::vector<TraceTrial>& trials, const std::string& title) {
   // Field measures (mm): facts section 7, models/field/field.xml, docs/field-and-perception.md.
-  json field = {{"length_mm", 4400},      {"width_mm", 2900},          {"wall_mm", 100},
-                {"goal_width_mm", 600},   {"goal_depth_mm", 300},      {"corner_leg_mm", 500},
-                {"centre_circle_diameter_mm", 300}, {"ball_radius_mm", 42},
+  json field = {{"length_mm", 4400},
+                {"width_mm", 2900},
+                {"wall_mm", 100},
+                {"goal_width_mm", 600},
+                {"goal_depth_mm", 300},
+                {"corner_leg_mm", 500},
+                {"centre_circle_diameter_mm", 300},
+                {"ball_radius_mm", 42},
                 {"camera_hfov_deg", 56.9}};
   json out = {{"title", title},
               {"field", field},
               {"states", kTraceStates},
               {"events", kTraceEvents},
-              {"columns", {"t", "x_mm", "y_mm", "heading_deg", "ball_x_mm", "ball_y_mm",
-                           "tilt_deg", "pan_deg", "nod_deg", "seen", "angle_deg", "distance_mm",
-                           "state", "events"}},
+              {"columns",
+               {"t", "x_mm", "y_mm", "heading_deg", "ball_x_mm", "ball_y_mm", "tilt_deg", "pan_deg",
+                "nod_deg", "seen", "angle_deg", "distance_mm", "state", "events"}},
               {"trials", json::array()}};
   for (const TraceTrial& t : trials) {
     json frames = json::array();
@@ -52,8 +57,10 @@ std::string replay_page(const json& data) {
   // the data block early.
   std::string embedded;
   for (char c : data.dump()) {
-    if (c == '<') embedded += "\\u003c";
-    else embedded += c;
+    if (c == '<')
+      embedded += "\\u003c";
+    else
+      embedded += c;
   }
   std::string page(kReplayTemplate);
   const std::string mark = "/*LAYLEARN_DATA*/";
@@ -71,14 +78,14 @@ std::size_t write_replay(const std::vector<std::filesystem::path>& traces,
     for (const TraceTrial& t : all) have.insert(t.trial);
     for (long k : *trials) {
       if (!have.contains(k)) {
-        throw InputError("", "--trials",
-                         "trials that are in the traces (" + std::to_string(have.size()) +
-                             " trials, numbered " +
-                             (have.empty() ? std::string("-")
-                                           : std::to_string(*have.begin()) + " to " +
-                                                 std::to_string(*have.rbegin())) +
-                             ")",
-                         std::to_string(k));
+        throw InputError(
+            "", "--trials",
+            "trials that are in the traces (" + std::to_string(have.size()) + " trials, numbered " +
+                (have.empty()
+                     ? std::string("-")
+                     : std::to_string(*have.begin()) + " to " + std::to_string(*have.rbegin())) +
+                ")",
+            std::to_string(k));
       }
     }
     const std::set<long> wanted(trials->begin(), trials->end());

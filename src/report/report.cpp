@@ -12,10 +12,10 @@ Plot layer_curve_plot(const LayerReport& l) {
   plot.x_label = "iteration";
   plot.y_label = l.score_unit.empty() ? "score" : l.score_unit;
   if (l.binary) plot.y_range = {0.0, 1.0};
-  PlotSeries curve{"score of each iteration's base policy" +
-                       std::string(l.binary ? " (Wilson 95% bars)" : ""),
-                   {},
-                   true};
+  PlotSeries curve{
+      "score of each iteration's base policy" + std::string(l.binary ? " (Wilson 95% bars)" : ""),
+      {},
+      true};
   bool any_batch = false;
   for (const CurvePoint& c : l.curve) {
     PlotPoint p{static_cast<double>(c.iteration + 1), c.score, std::nullopt, std::nullopt};
@@ -30,15 +30,17 @@ Plot layer_curve_plot(const LayerReport& l) {
   if (any_batch) curve.title = "mean score of each iteration's batch";
   plot.series.push_back(curve);
   if (l.final_score) {
-    PlotPoint p{static_cast<double>(l.iterations), l.final_score->value, std::nullopt, std::nullopt};
+    // The learned policy is the base after the last update: one place right of the curve.
+    PlotPoint p{static_cast<double>(l.iterations + 1), l.final_score->value, std::nullopt,
+                std::nullopt};
     if (l.final_score->ci95) {
       p.lo = l.final_score->ci95->lo;
       p.hi = l.final_score->ci95->hi;
     }
-    plot.series.push_back({"learned policy, " + std::to_string(l.final_score->trials) +
-                               " fresh trials (95% bar)",
-                           {p},
-                           false});
+    plot.series.push_back(
+        {"learned policy, " + std::to_string(l.final_score->trials) + " fresh trials (95% bar)",
+         {p},
+         false});
   }
   return plot;
 }

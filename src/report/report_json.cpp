@@ -26,10 +26,11 @@ ojson report_json(const RunReport& run) {
     }
     ojson final_score = nullptr;
     if (l.final_score) {
-      final_score = {{"value", l.final_score->value},
-                     {"trials", l.final_score->trials},
-                     {"ci95", interval_json(l.final_score->ci95)},
-                     {"interval", l.final_score->ci95 ? ojson(l.final_score->ci95->method) : ojson()}};
+      final_score = {
+          {"value", l.final_score->value},
+          {"trials", l.final_score->trials},
+          {"ci95", interval_json(l.final_score->ci95)},
+          {"interval", l.final_score->ci95 ? ojson(l.final_score->ci95->method) : ojson()}};
     }
     ojson curve = ojson::array();
     for (const CurvePoint& c : l.curve) {

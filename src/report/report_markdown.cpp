@@ -39,8 +39,8 @@ void layer_section(std::ostringstream& md, const LayerReport& l, std::size_t k,
     return;
   }
   md << "- task: `" << l.task << "`; learner: `" << l.learner << "`; status: " << l.status << "\n";
-  md << "- uses: " << (l.uses.empty() ? std::string("nothing (a bottom layer)") : join(l.uses, ", "))
-     << "\n";
+  md << "- uses: "
+     << (l.uses.empty() ? std::string("nothing (a bottom layer)") : join(l.uses, ", ")) << "\n";
   if (l.final_score) {
     md << "- final score: **" << num(l.final_score->value) << "** (" << l.score_unit << ") over "
        << l.final_score->trials << " fresh trials of the learned policy";
@@ -66,8 +66,8 @@ void layer_section(std::ostringstream& md, const LayerReport& l, std::size_t k,
                   : ", 95% t-intervals over the trials behind each point")
      << ":\n\n| iteration | score | source | trials | 95% interval |\n|---|---|---|---|---|\n";
   for (const CurvePoint& c : l.curve) {
-    md << "| " << c.iteration + 1 << " | " << num(c.score) << " | " << c.source << " | "
-       << c.trials << " | " << interval_text(c.ci95) << " |\n";
+    md << "| " << c.iteration + 1 << " | " << num(c.score) << " | " << c.source << " | " << c.trials
+       << " | " << interval_text(c.ci95) << " |\n";
   }
   md << "\n";
 }

@@ -70,9 +70,9 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
     r.trials = res.get_int("trials", 0);
     r.robot_seconds = res.get_double("robot_seconds", 0);
     if (!final_values.empty()) {
-      r.final_score = ScoreEstimate{res.at("score").as_double(),
-                                    static_cast<long>(final_values.size()),
-                                    interval95(final_values, r.binary)};
+      r.final_score =
+          ScoreEstimate{res.at("score").as_double(), static_cast<long>(final_values.size()),
+                        interval95(final_values, r.binary)};
     }
     r.status = "finished";
   }
@@ -136,10 +136,12 @@ RunReport read_run(const fs::path& dir) {
       const ConfigNode experiment = ConfigNode::load_file((dir / "experiment.yaml").string());
       run.seed = experiment.at("seed").as_int();
       for (const json& l : m.at("layers")) {
-        LayerReport r = read_layer(dir / l.at("dir").get<std::string>(),
-                                   l.at("name").get<std::string>(), l.at("status").get<std::string>());
+        LayerReport r =
+            read_layer(dir / l.at("dir").get<std::string>(), l.at("name").get<std::string>(),
+                       l.at("status").get<std::string>());
         for (const json& u : l.at("uses")) {
-          r.uses.push_back(u.at("as").get<std::string>() + " <- " + u.at("layer").get<std::string>());
+          r.uses.push_back(u.at("as").get<std::string>() + " <- " +
+                           u.at("layer").get<std::string>());
         }
         run.layers.push_back(std::move(r));
       }
@@ -153,7 +155,8 @@ RunReport read_run(const fs::path& dir) {
                        fs::is_directory(dir) ? "neither" : "no such directory");
     }
   } catch (const json::exception& e) {
-    throw InputError(dir.string(), "", "run files that parse", std::string("a bad file: ") + e.what());
+    throw InputError(dir.string(), "", "run files that parse",
+                     std::string("a bad file: ") + e.what());
   }
   return run;
 }

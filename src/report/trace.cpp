@@ -66,12 +66,15 @@ TraceFrame read_frame(const json& j, const LineReader& r, long& trial) {
   f.distance_mm = r.optional_number(percept, "percept.", "distance_mm");
   const json& state = r.at(j, "", "state");
   f.state = state.is_string() ? index_in(kTraceStates, state.get<std::string>()) : -1;
-  if (f.state < 0) r.fail("state", "one of the trace states (search, walk_fast, ...)", state.dump());
+  if (f.state < 0)
+    r.fail("state", "one of the trace states (search, walk_fast, ...)", state.dump());
   const json& events = r.at(j, "", "events");
   if (!events.is_array()) r.fail("events", "a list of events", events.dump());
   for (const json& e : events) {
     const int i = e.is_string() ? index_in(kTraceEvents, e.get<std::string>()) : -1;
-    if (i < 0) r.fail("events", "events among slowdown, capture_attempt, success, failure, kick, turn", e.dump());
+    if (i < 0)
+      r.fail("events", "events among slowdown, capture_attempt, success, failure, kick, turn",
+             e.dump());
     f.events |= 1u << i;
   }
   return f;
@@ -83,16 +86,19 @@ std::vector<TraceTrial> read_traces(const std::vector<std::filesystem::path>& fi
   std::vector<TraceTrial> out;
   for (const auto& file : files) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file.string(), "", "a readable trace file", "no such file or no permission");
+    if (!in)
+      throw InputError(file.string(), "", "a readable trace file", "no such file or no permission");
     std::string line;
     for (long n = 1; std::getline(in, line); ++n) {
       if (line.empty()) continue;
       const LineReader r{file.string(), n};
       const json j = json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object()) r.fail("", "a JSON object (one frame)", "a line that is not one");
+      if (j.is_discarded() || !j.is_object())
+        r.fail("", "a JSON object (one frame)", "a line that is not one");
       long trial = 0;
       TraceFrame f = read_frame(j, r, trial);
-      if (out.empty() || out.back().trial != trial || out.back().source != file.filename().string()) {
+      if (out.empty() || out.back().trial != trial ||
+          out.back().source != file.filename().string()) {
         out.push_back({file.filename().string(), trial, {}});
       }
       out.back().frames.push_back(f);

@@ -9,11 +9,10 @@
 
 namespace laylearn {
 
-inline const std::vector<std::string> kTraceStates = {"search",  "turn_in_place", "walk_fast",
-                                                       "walk_slow", "capture", "sense",
-                                                       "kick",    "turn_180"};
-inline const std::vector<std::string> kTraceEvents = {"slowdown", "capture_attempt", "success",
-                                                       "failure",  "kick",            "turn"};
+inline const std::vector<std::string> kTraceStates = {
+    "search", "turn_in_place", "walk_fast", "walk_slow", "capture", "sense", "kick", "turn_180"};
+inline const std::vector<std::string> kTraceEvents = {
+    "slowdown", "capture_attempt", "success", "failure", "kick", "turn"};
 
 struct TraceFrame {
   double t = 0;

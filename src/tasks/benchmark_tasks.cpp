@@ -130,7 +130,8 @@ std::unique_ptr<Task> make_noisy_quadratic(const ConfigNode& node, const Paramet
   Eigen::VectorXd scale = per_dimension(space, node, "scale", 1.0);
   const double noise_sd = node.get_double("noise_sd", 0.0);
   if (!(noise_sd >= 0)) node.at("noise_sd").fail("a number >= 0");
-  return std::make_unique<NoisyQuadratic>(space, optimum, scale, noise_sd, read_benchmark_timing(node));
+  return std::make_unique<NoisyQuadratic>(space, optimum, scale, noise_sd,
+                                          read_benchmark_timing(node));
 }
 
 std::unique_ptr<Task> make_bernoulli(const ConfigNode& node, const ParameterSpace& space,
@@ -143,7 +144,8 @@ std::unique_ptr<Task> make_bernoulli(const ConfigNode& node, const ParameterSpac
   const double p_max = node.get_double("p_max", 0.9);
   if (!(p_min >= 0 && p_min <= 1)) node.at("p_min").fail("a probability in [0, 1]");
   if (!(p_max >= p_min && p_max <= 1)) node.at("p_max").fail("a probability in [p_min, 1]");
-  return std::make_unique<BernoulliTask>(space, optimum, width, p_min, p_max, read_benchmark_timing(node));
+  return std::make_unique<BernoulliTask>(space, optimum, width, p_min, p_max,
+                                         read_benchmark_timing(node));
 }
 
 }  // namespace laylearn

@@ -45,7 +45,8 @@ class RunCommand : public testing::TempDirTest {
     for (int waited = 0; waited < 30000; ++waited) {
       const std::string text = read(file);
       int n = 0;
-      for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+      for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+        ++n;
       if (n >= count) return;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
@@ -57,7 +58,8 @@ TEST_F(RunCommand, RunsATwoLayerStackEndToEndToAReport) {
   const auto cfg = write("two.yaml", testing::two_layer_experiment()).string();
   const auto f = run(cfg, "out");
   ASSERT_EQ(f.status, 0) << f.err;
-  const auto base_at = f.err.find("layer 1/2 'base': task noisy_quadratic, learner policy_gradient\n");
+  const auto base_at =
+      f.err.find("layer 1/2 'base': task noisy_quadratic, learner policy_gradient\n");
   const auto top_at = f.err.find("layer 2/2 'top': task shifted_quadratic");
   ASSERT_NE(base_at, std::string::npos) << f.err;
   ASSERT_NE(top_at, std::string::npos) << f.err;
@@ -190,6 +192,21 @@ final_trials: 30
   EXPECT_NE(f.err.find("numbered 0 to 2"), std::string::npos) << f.err;
   f = run_program({"report", (dir_ / "nowhere").string()}, (dir_ / "log-report3").string());
   EXPECT_EQ(f.status, 2);
+}
+
+// The example the docs point to, run as shipped: the top layer ends near the bottom's policy
+// moved by (1, 0), as its comment promises.
+TEST_F(RunCommand, TheShippedStackConfigLearnsBothLayers) {
+  const auto f =
+      run(std::string(LAYLEARN_SOURCE_DIR) + "/configs/layered-quadratic.yaml", "shipped");
+  ASSERT_EQ(f.status, 0) << f.err;
+  const auto report = nlohmann::json::parse(read(dir_ / "shipped/report.json"));
+  const auto& bottom = report["layers"]["bottom"]["final_policy"];
+  const auto& top = report["layers"]["top"]["final_policy"];
+  EXPECT_NEAR(bottom["a"].get<double>(), 3, 1);
+  EXPECT_NEAR(bottom["b"].get<double>(), -2, 1);
+  EXPECT_NEAR(top["x"].get<double>(), bottom["a"].get<double>() + 1, 1);
+  EXPECT_NEAR(top["y"].get<double>(), bottom["b"].get<double>(), 1);
 }
 
 }  // namespace

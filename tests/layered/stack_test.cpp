@@ -21,8 +21,9 @@ class Stack : public testing::TempDirTest {
  protected:
   StackSummary run(const std::string& config, const std::string& out, bool resume = false) {
     std::ostringstream progress;
-    StackSummary s = run_stack({.config = dir_ / config, .out = dir_ / out, .seed = {}, .robots = {}, .resume = resume},
-                               progress);
+    StackSummary s = run_stack(
+        {.config = dir_ / config, .out = dir_ / out, .seed = {}, .robots = {}, .resume = resume},
+        progress);
     progress_ = progress.str();
     return s;
   }
@@ -30,7 +31,8 @@ class Stack : public testing::TempDirTest {
     const auto file = write("bad.yaml", experiment);
     try {
       std::ostringstream progress;
-      run_stack({.config = file, .out = dir_ / out, .seed = {}, .robots = {}, .resume = false}, progress);
+      run_stack({.config = file, .out = dir_ / out, .seed = {}, .robots = {}, .resume = false},
+                progress);
     } catch (const InputError& e) {
       EXPECT_FALSE(fs::exists(dir_ / out)) << "a refused experiment left a directory behind";
       return e.what();
@@ -53,7 +55,8 @@ TEST_F(Stack, TrainsBottomUpAndHandsTheFrozenLowerResultToTheUpperTask) {
   const fs::path base = dir_ / "out/layers/base/result.yaml";
   const fs::path top = dir_ / "out/layers/top/result.yaml";
   // The upper layer's task was given the lower layer's result file.
-  const ConfigNode top_config = ConfigNode::load_file((dir_ / "out/layers/top/config.yaml").string());
+  const ConfigNode top_config =
+      ConfigNode::load_file((dir_ / "out/layers/top/config.yaml").string());
   EXPECT_EQ(fs::path(top_config.at("task").at("lower").as_string()), fs::absolute(base));
   // ... and learned around it: its optimum is (a + 1, b) of the base policy.
   const double a = policy_value(base, "a"), b = policy_value(base, "b");
@@ -171,27 +174,46 @@ struct BadGraph {
 TEST_F(Stack, RefusesABadGraphBeforeAnyWorkNamingTheKey) {
   const std::string good = testing::two_layer_experiment();
   const std::vector<BadGraph> cases = {
-      {"unknown layer in uses", "uses: [base]", "uses: [bottom]",
+      {"unknown layer in uses",
+       "uses: [base]",
+       "uses: [bottom]",
        {"layers[1].uses[0]", "the name of a layer of this file {base, top}", "found 'bottom'"}},
-      {"duplicate name", "name: top", "name: base",
+      {"duplicate name",
+       "name: top",
+       "name: base",
        {"layers[1].name", "a name no other layer has", "'base' again (also layer 1)"}},
-      {"a use the task cannot take", "  - name: base\n", "  - name: base\n    uses: [{layer: top, as: lower}]\n",
+      {"a use the task cannot take",
+       "  - name: base\n",
+       "  - name: base\n    uses: [{layer: top, as: lower}]\n",
        {"no use: task 'noisy_quadratic' takes no lower-layer results"}},
-      {"a layer using itself", "uses: [base]\n    task: {name: shifted_quadratic",
+      {"a layer using itself",
+       "uses: [base]\n    task: {name: shifted_quadratic",
        "uses: [top]\n    task: {name: shifted_quadratic",
        {"layers[1].uses[0]", "the layer itself (a cycle: top uses itself)"}},
-      {"unknown task", "name: noisy_quadratic", "name: noisy_cubic",
+      {"unknown task",
+       "name: noisy_quadratic",
+       "name: noisy_cubic",
        {"layers[0].task.name", "one of the tasks {noisy_quadratic, bernoulli, shifted_quadratic"}},
-      {"unknown learner", "learner: {name: policy_gradient", "learner: {name: gradient_descent",
+      {"unknown learner",
+       "learner: {name: policy_gradient",
+       "learner: {name: gradient_descent",
        {"layers[0].learner.name", "gradient_descent"}},
-      {"a setting given twice", "offset: {x: 1}", "lower: elsewhere.yaml, offset: {x: 1}",
+      {"a setting given twice",
+       "offset: {x: 1}",
+       "lower: elsewhere.yaml, offset: {x: 1}",
        {"layers[1].task.lower", "uses: hands this setting the result of layer 'base'"}},
-      {"a setting the task does not have", "uses: [base]", "uses: [{layer: base, as: gait}]",
+      {"a setting the task does not have",
+       "uses: [base]",
+       "uses: [{layer: base, as: gait}]",
        {"layers[1].uses[0].as", "one of {lower}"}},
-      {"the upper task refuses what it is given", "shift: {x: a, y: b}", "shift: {x: a, y: c}",
+      {"the upper task refuses what it is given",
+       "shift: {x: a, y: b}",
+       "shift: {x: a, y: c}",
        {"layers[1].task.shift.y", "a parameter of the lower policy {a, b}"}},
-      {"unknown key", "trials_per_policy: 2\n    budget: {iterations: 8}\n    final_trials: 20\n  - name: top",
-       "trials_per_policy: 2\n    budget: {iterations: 8}\n    final_trials: 20\n    seed: 3\n  - name: top",
+      {"unknown key",
+       "trials_per_policy: 2\n    budget: {iterations: 8}\n    final_trials: 20\n  - name: top",
+       "trials_per_policy: 2\n    budget: {iterations: 8}\n    final_trials: 20\n    seed: 3\n  - "
+       "name: top",
        {"layers[0]", "seed"}},
       {"a name that is not a folder name", "name: top", "name: ../top", {"layers[1].name"}},
   };

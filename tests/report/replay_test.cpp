@@ -76,7 +76,8 @@ TEST_F(Replay, KeepsTheChosenTrialsAndRefusesOnesNotInTheTraces) {
     write_replay({kTrace}, std::vector<long>{7}, dir_ / "x.html", "t");
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("3 trials, numbered 0 to 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("3 trials, numbered 0 to 2"), std::string::npos)
+        << e.what();
   }
   EXPECT_FALSE(fs::exists(dir_ / "x.html"));
   EXPECT_EQ(parse_trial_list("0,2,5-7"), (std::vector<long>{0, 2, 5, 6, 7}));
@@ -100,7 +101,8 @@ TEST_F(Replay, ABadFrameIsRefusedNamingTheLineAndKey) {
     read_traces({dir_ / "bad.jsonl"});
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.jsonl:2: key 'state'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.jsonl:2: key 'state'"), std::string::npos)
+        << e.what();
   }
   write("bad2.jsonl", "{\"t\": 0, \"trial\": 0}\n");
   try {

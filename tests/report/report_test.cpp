@@ -33,25 +33,33 @@ final_trials: 10
     auto trial = [](int v) {
       return "{\"value\":" + std::to_string(v) + ",\"robot_seconds\":2,\"detail\":{}}";
     };
-    const std::string base_trials = "[" + trial(1) + "," + trial(0) + "," + trial(0) + "," + trial(0) + "]";
-    const std::string good_trials = "[" + trial(1) + "," + trial(1) + "," + trial(1) + "," + trial(0) + "]";
-    write("run/iterations.jsonl",
-          R"({"iteration":0,"learner":"policy_gradient","base":{"d":200},"policies":[{"values":{"d":200},"score":0.25,"trials":)" +
-              base_trials + R"(},{"values":{"d":190},"score":0.75,"trials":)" + good_trials +
-              R"(}],"next_base":{"d":180}})" + "\n" +
-              R"({"iteration":1,"learner":"policy_gradient","base":{"d":180},"policies":[{"values":{"d":170},"score":0.75,"trials":)" +
-              good_trials + R"(},{"values":{"d":190},"score":0.25,"trials":)" + base_trials +
-              R"(}],"next_base":{"d":170}})" + "\n");
+    const std::string base_trials =
+        "[" + trial(1) + "," + trial(0) + "," + trial(0) + "," + trial(0) + "]";
+    const std::string good_trials =
+        "[" + trial(1) + "," + trial(1) + "," + trial(1) + "," + trial(0) + "]";
+    write(
+        "run/iterations.jsonl",
+        R"({"iteration":0,"learner":"policy_gradient","base":{"d":200},"policies":[{"values":{"d":200},"score":0.25,"trials":)" +
+            base_trials + R"(},{"values":{"d":190},"score":0.75,"trials":)" + good_trials +
+            R"(}],"next_base":{"d":180}})" + "\n" +
+            R"({"iteration":1,"learner":"policy_gradient","base":{"d":180},"policies":[{"values":{"d":170},"score":0.75,"trials":)" +
+            good_trials + R"(},{"values":{"d":190},"score":0.25,"trials":)" + base_trials +
+            R"(}],"next_base":{"d":170}})" + "\n");
     std::string trials;
-    for (int i = 0; i < 16; ++i) trials += R"({"iteration":0,"policy":0,"trial":0,"value":0,"robot_seconds":2,"detail":{}})" "\n";
+    for (int i = 0; i < 16; ++i)
+      trials += R"({"iteration":0,"policy":0,"trial":0,"value":0,"robot_seconds":2,"detail":{}})"
+                "\n";
     for (int k = 0; k < 10; ++k) {
-      trials += R"({"iteration":"final","policy":0,"trial":)" + std::to_string(k) +
-                R"(,"value":)" + (k < 7 ? "1" : "0") + R"(,"robot_seconds":2,"detail":{}})" "\n";
+      trials += R"({"iteration":"final","policy":0,"trial":)" + std::to_string(k) + R"(,"value":)" +
+                (k < 7 ? "1" : "0") +
+                R"(,"robot_seconds":2,"detail":{}})"
+                "\n";
     }
     write("run/trials.jsonl", trials);
-    write("run/result.yaml", "policy:\n  d: 170\ntask: \"bernoulli\"\nlayer: \"acq\"\nscore: 0.7\n"
-                             "score_unit: \"success rate\"\nfinal_trials: 10\niterations: 2\n"
-                             "trials: 26\nrobot_seconds: 52\nseed: 9\n");
+    write("run/result.yaml",
+          "policy:\n  d: 170\ntask: \"bernoulli\"\nlayer: \"acq\"\nscore: 0.7\n"
+          "score_unit: \"success rate\"\nfinal_trials: 10\niterations: 2\n"
+          "trials: 26\nrobot_seconds: 52\nseed: 9\n");
   }
 };
 
@@ -121,7 +129,8 @@ TEST_F(Report, RefusesADirectoryThatIsNoRun) {
 TEST(Plot, ScriptCarriesEveryPointAndBarsOnlyWhereGiven) {
   Plot p;
   p.title = "it's a curve";
-  p.series.push_back({"with bars", {{1, 0.25, 0.1, 0.5}, {2, 0.5, std::nullopt, std::nullopt}}, true});
+  p.series.push_back(
+      {"with bars", {{1, 0.25, 0.1, 0.5}, {2, 0.5, std::nullopt, std::nullopt}}, true});
   p.series.push_back({"plain", {{1, 2, std::nullopt, std::nullopt}}, false});
   p.y_range = {0.0, 1.0};
   const std::string g = gnuplot_script(p, "/tmp/x.svg");

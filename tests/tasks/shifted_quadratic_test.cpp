@@ -38,7 +38,8 @@ class ShiftedQuadraticTest : public ::testing::Test {
 };
 
 TEST_F(ShiftedQuadraticTest, TheOptimumIsTheOffsetPlusTheLowerPolicysValues) {
-  const auto t = task("{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}}");
+  const auto t =
+      task("{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}}");
   const auto& q = dynamic_cast<const ShiftedQuadratic&>(*t);
   EXPECT_EQ(q.optimum(), Eigen::Vector2d(3.5, -4));
   // Without noise each trial is minus the squared distance to it: (0-3.5)^2 + (0+4)^2.
@@ -70,8 +71,9 @@ TEST_F(ShiftedQuadraticTest, RefusesBadSettingsNamingTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("{name: shifted_quadratic, lower: lower.yaml, shift: {z: a}}").find("shift"),
             std::string::npos);
-  EXPECT_NE(error_of("{name: shifted_quadratic, lower: lower.yaml, shift: {}}").find("an empty map"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("{name: shifted_quadratic, lower: lower.yaml, shift: {}}").find("an empty map"),
+      std::string::npos);
 }
 
 }  // namespace
