@@ -10,5 +10,7 @@ void add_learn_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_robot_commands(CLI::App& app);
 void add_gait_commands(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace laylearn::cli
