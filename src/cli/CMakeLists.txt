@@ -3,6 +3,7 @@ add_executable(laylearn
   main.cpp
   learn_command.cpp
   robot_command.cpp
+  robot_serve_command.cpp
   version_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(laylearn PRIVATE laylearn_core laylearn_robot laylearn_layered CLI11::CLI11 laylearn_warnings)

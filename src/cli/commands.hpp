@@ -8,5 +8,6 @@ namespace laylearn::cli {
 void add_version_command(CLI::App& app);
 void add_learn_command(CLI::App& app);
 void add_robot_commands(CLI::App& app);
+void add_robot_serve_command(CLI::App& app);  // after add_robot_commands
 
 }  // namespace laylearn::cli

@@ -1,4 +1,4 @@
-// laylearn learn CONFIG --out DIR [--seed S] [--robots R] [--resume]
+// laylearn learn CONFIG --out DIR [--seed S] [--robots R] [--resume] [--backend B ...]
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -6,7 +6,10 @@
 
 #include "cli/commands.hpp"
 #include "core/format.hpp"
+#include "eval/mpi_session.hpp"
+#include "eval/robot_server.hpp"
 #include "layered/learning_run.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace laylearn::cli {
 
@@ -20,6 +23,9 @@ void add_learn_command(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
     bool resume = false;
+    std::optional<std::string> backend, robot_command;
+    std::optional<double> robot_time_limit_s;
+    std::optional<int> robot_tries;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config, "The learn config (YAML)")->required();
@@ -29,12 +35,38 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted run in --out");
+  cmd->add_option("--backend", opt->backend,
+                  "How trials reach robots: threads, command or mpi (overrides `backend`; "
+                  "docs/evaluator.md)");
+  cmd->add_option("--robot-command", opt->robot_command,
+                  "command backend: the shell command that starts one robot (default: this "
+                  "program's `robot serve`)");
+  cmd->add_option("--robot-time-limit", opt->robot_time_limit_s,
+                  "command backend: seconds one evaluation may take before its robot is "
+                  "restarted");
+  cmd->add_option("--robot-tries", opt->robot_tries,
+                  "command backend: runs of one evaluation before the run stops");
   cmd->callback([opt] {
     LearnRequest request{.config = opt->config,
                          .out = opt->out,
                          .seed = opt->seed,
                          .robots = opt->robots,
+                         .backend = opt->backend,
+                         .robot_command = opt->robot_command,
+                         .robot_time_limit_s = opt->robot_time_limit_s,
+                         .robot_tries = opt->robot_tries,
                          .resume = opt->resume};
+    // Under mpirun every rank runs this command: rank 0 learns, the others are robots.
+    std::unique_ptr<MpiSession> mpi;
+    if ((opt->backend && *opt->backend == "mpi") || MpiSession::launched_by_mpirun()) {
+      mpi = std::make_unique<MpiSession>();
+      if (mpi->rank() > 0) {
+        RobotServer server(&make_task, task_names(),
+                           "laylearn-mpi-rank-" + std::to_string(mpi->rank()));
+        mpi->serve(server);
+        return;
+      }
+    }
     const LearnSummary s = run_learning(request, std::cerr);
     std::cout << "learned in " << s.iterations << " iterations, " << s.trials << " trials, "
               << fmt_num(s.robot_seconds) << " s of robot time: score " << std::setprecision(4)

@@ -1,2 +1,11 @@
-add_library(laylearn_eval evaluator.cpp)
-target_link_libraries(laylearn_eval PUBLIC laylearn_core Threads::Threads PRIVATE laylearn_warnings)
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(laylearn_eval
+  backend.cpp
+  command_evaluator.cpp
+  evaluator.cpp
+  mpi_evaluator.cpp
+  mpi_session.cpp
+  robot_process.cpp
+  robot_protocol.cpp
+  robot_server.cpp)
+target_link_libraries(laylearn_eval PUBLIC laylearn_core Threads::Threads PRIVATE MPI::MPI_CXX laylearn_warnings)

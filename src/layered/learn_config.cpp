@@ -57,7 +57,7 @@ std::string diff(const YAML::Node& a, const YAML::Node& b, const std::string& pa
     for (const auto& kv : a) keys.insert(kv.first.Scalar());
     for (const auto& kv : b) keys.insert(kv.first.Scalar());
     for (const std::string& k : keys) {
-      if (path.empty() && k == "robots") continue;
+      if (path.empty() && (k == "robots" || k == "backend")) continue;
       const std::string sub = path.empty() ? k : path + "." + k;
       if (!a[k].IsDefined() || !b[k].IsDefined()) return sub;
       std::string d = diff(a[k], b[k], sub);
@@ -71,9 +71,9 @@ std::string diff(const YAML::Node& a, const YAML::Node& b, const std::string& pa
 
 LearnConfig read_learn_config(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::load_file(file.string());
-  root.check_keys({"layer", "seed", "robots", "task", "space", "space_file", "learner",
+  root.check_keys({"layer", "seed", "robots", "backend", "task", "space", "space_file", "learner",
                    "trials_per_policy", "budget", "final_trials"});
-  LearnConfig c{file, "", 1, 1, root.at("task"), ParameterSpace(), root.at("learner"), 1, {}, 1};
+  LearnConfig c{file, "", 1, 1, {}, root.at("task"), ParameterSpace(), root.at("learner"), 1, {}, 1};
   c.task.expect_map();
   c.learner.expect_map();
   c.space = read_space(root, c.dir());
@@ -85,6 +85,7 @@ LearnConfig read_learn_config(const std::filesystem::path& file) {
     c.seed = static_cast<std::uint64_t>(v);
   }
   if (auto r = root.get("robots")) c.robots = bounded_int(*r, 1, 1024);
+  if (auto b = root.get("backend")) c.backend = read_backend_config(*b);
   c.trials_per_policy = bounded_int(root.at("trials_per_policy"), 1, 1000000);
   const ConfigNode budget = root.at("budget");
   budget.check_keys({"iterations", "trials"});
@@ -103,6 +104,7 @@ YAML::Node resolved_config(const LearnConfig& c, const nlohmann::json& learner_s
   out["layer"] = scalar(c.layer);
   out["seed"] = scalar(std::to_string(c.seed));
   out["robots"] = scalar(std::to_string(c.robots));
+  out["backend"] = backend_yaml(c.backend);
   out["task"] = YAML::Clone(c.task.yaml());
   YAML::Node space(YAML::NodeType::Sequence);
   for (const Dimension& d : c.space.dimensions()) {

@@ -10,6 +10,7 @@
 
 #include "core/config_node.hpp"
 #include "core/parameter_space.hpp"
+#include "eval/backend.hpp"
 
 namespace laylearn {
 
@@ -23,6 +24,7 @@ struct LearnConfig {
   std::string layer;           // default: the task's name
   std::uint64_t seed = 1;
   int robots = 1;
+  BackendConfig backend;  // how trials reach robots; never changes a result
   ConfigNode task;  // name and the task's settings
   ParameterSpace space;
   ConfigNode learner;  // name and the learner's settings
@@ -42,7 +44,7 @@ YAML::Node resolved_config(const LearnConfig& config, const nlohmann::json& lear
 std::string to_yaml_text(const YAML::Node& node);
 
 // The key path of the first difference between two configs ("" when they are the same), not
-// counting `robots`, which does not change any result.
+// counting `robots` and `backend`, which do not change any result.
 std::string first_config_difference(const YAML::Node& a, const YAML::Node& b);
 
 }  // namespace laylearn

@@ -13,6 +13,7 @@
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/seed.hpp"
+#include "eval/backend.hpp"
 #include "eval/evaluator.hpp"
 #include "layered/checkpoint.hpp"
 #include "layered/jsonl_log.hpp"
@@ -115,6 +116,29 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
       throw InputError("", "--robots", "a whole number >= 1", std::to_string(*req.robots));
     config.robots = *req.robots;
   }
+  if (req.backend) {
+    const BackendKind kind = backend_kind(*req.backend, "--backend");
+    if (kind != config.backend.kind) config.backend = BackendConfig{kind, {}};
+  }
+  const bool command_options = req.robot_command || req.robot_time_limit_s || req.robot_tries;
+  if (command_options && config.backend.kind != BackendKind::command) {
+    throw InputError("", "--robot-command/--robot-time-limit/--robot-tries",
+                     "the command backend (--backend command)",
+                     "the " + backend_name(config.backend.kind) + " backend");
+  }
+  if (req.robot_command) config.backend.command.command = *req.robot_command;
+  if (req.robot_time_limit_s) {
+    if (!(*req.robot_time_limit_s > 0))
+      throw InputError("", "--robot-time-limit", "a number of seconds > 0",
+                       std::to_string(*req.robot_time_limit_s));
+    config.backend.command.evaluation_time_limit_s = *req.robot_time_limit_s;
+  }
+  if (req.robot_tries) {
+    if (*req.robot_tries < 1 || *req.robot_tries > 100)
+      throw InputError("", "--robot-tries", "a whole number from 1 to 100",
+                       std::to_string(*req.robot_tries));
+    config.backend.command.tries = *req.robot_tries;
+  }
   return run_learning(config, req.out, req.resume, progress);
 }
 
@@ -137,7 +161,9 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
   } else {
     check_new_run_directory(dir);
   }
-  ThreadEvaluator evaluator(*task, config.robots);
+  const std::unique_ptr<Evaluator> evaluator_ptr = make_evaluator(
+      config.backend, *task, config.task, config.space, config.dir(), config.robots, &progress);
+  Evaluator& evaluator = *evaluator_ptr;
 
   if (resume) {
     truncate_logs(dir, cp);

@@ -1,0 +1,50 @@
+// The one place an evaluator backend is chosen (docs/evaluator.md): threads, command or mpi.
+// Everything above it sees only the Evaluator interface.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "core/config_node.hpp"
+#include "core/parameter_space.hpp"
+#include "core/task.hpp"
+#include "eval/command_evaluator.hpp"
+#include "eval/evaluator.hpp"
+
+namespace laylearn {
+
+enum class BackendKind { threads, command, mpi };
+
+struct BackendConfig {
+  BackendKind kind = BackendKind::threads;
+  CommandOptions command;  // kind == command; an empty command line means the default
+};
+
+std::string backend_name(BackendKind kind);
+// "threads", "command" or "mpi"; anything else is an InputError naming `where`.
+BackendKind backend_kind(const std::string& name, const std::string& where);
+
+// The config's `backend:` node: a name, or a map {name, command, evaluation_time_limit_s,
+// start_time_limit_s, tries} (the last four for `command` only).
+BackendConfig read_backend_config(const ConfigNode& node);
+// The backend with every default filled in, for the resolved config.
+YAML::Node backend_yaml(const BackendConfig& backend);
+
+// This program's own `robot serve`, quoted for the shell.
+std::string default_robot_command();
+
+// The evaluator of `backend` for `task` (made from `task_node` and `space`, paths relative to
+// `config_dir`). `robots` is the number of threads or robot processes; under mpi it is the
+// number of ranks less one, whatever `robots` says. Restarts of robots are noted on `notes`.
+std::unique_ptr<Evaluator> make_evaluator(const BackendConfig& backend, const Task& task,
+                                          const ConfigNode& task_node,
+                                          const ParameterSpace& space,
+                                          const std::filesystem::path& config_dir, int robots,
+                                          std::ostream* notes);
+
+}  // namespace laylearn
