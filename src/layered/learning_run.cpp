@@ -196,10 +196,17 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
                       layer_seed.child(static_cast<std::uint64_t>(i)).child(p)});
     }
     const Clock::time_point t0 = Clock::now();
-    const std::vector<EvalResult> results =
-        evaluator.evaluate(jobs, [&](std::size_t job, int trial, const TrialOutcome& o) {
-          trials_log.append(trial_line(i, job, trial, o));
-        });
+    std::vector<EvalResult> results;
+    try {
+      results = evaluator.evaluate(jobs, [&](std::size_t job, int trial, const TrialOutcome& o) {
+        trials_log.append(trial_line(i, job, trial, o));
+      });
+    } catch (const RobotFailure& e) {
+      throw RobotFailure(std::string(e.what()) + ". The run stopped in iteration " +
+                         std::to_string(i + 1) + "; its checkpoint holds the " +
+                         std::to_string(cp.iterations) +
+                         " complete iterations (continue with --resume)");
+    }
     std::vector<Evaluated> told;
     std::optional<double> base_score;
     for (std::size_t p = 0; p < batch.size(); ++p) {
