@@ -51,11 +51,11 @@ void add_learn_command(CLI::App& app) {
                          .out = opt->out,
                          .seed = opt->seed,
                          .robots = opt->robots,
+                         .resume = opt->resume,
                          .backend = opt->backend,
                          .robot_command = opt->robot_command,
                          .robot_time_limit_s = opt->robot_time_limit_s,
-                         .robot_tries = opt->robot_tries,
-                         .resume = opt->resume};
+                         .robot_tries = opt->robot_tries};
     // Under mpirun every rank runs this command: rank 0 learns, the others are robots.
     std::unique_ptr<MpiSession> mpi;
     if ((opt->backend && *opt->backend == "mpi") || MpiSession::launched_by_mpirun()) {

@@ -1,6 +1,7 @@
 #include "eval/backend.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <system_error>
 
 #include "core/errors.hpp"
@@ -96,6 +97,7 @@ YAML::Node backend_yaml(const BackendConfig& b) {
     out["start_time_limit_s"] = number_text(b.command.start_time_limit_s);
     out["tries"] = std::to_string(b.command.tries);
   }
+  out.SetStyle(YAML::EmitterStyle::Flow);
   return out;
 }
 

@@ -17,11 +17,11 @@ struct LearnRequest {
   std::filesystem::path out;
   std::optional<std::uint64_t> seed;  // overrides the config's seed
   std::optional<int> robots;          // overrides the config's robots
+  bool resume = false;
   std::optional<std::string> backend;  // overrides the config's backend name
   std::optional<std::string> robot_command;  // command backend: overrides `backend.command`
   std::optional<double> robot_time_limit_s;  // command backend: `evaluation_time_limit_s`
   std::optional<int> robot_tries;            // command backend: `tries`
-  bool resume = false;
 };
 
 struct LearnSummary {

@@ -37,6 +37,7 @@ TEST_F(LearnConfigTest, FillsTheDefaultsAndReadsTheSpaceFileBesideTheConfig) {
             "layer: bernoulli\n"
             "seed: 1\n"
             "robots: 1\n"
+            "backend: {name: threads}\n"
             "task: {name: bernoulli, optimum: {a: 1, b: 0}}\n"
             "space:\n"
             "  - {name: a, unit: mm, initial: 1, increment: 0.5, lower: 0, upper: 2}\n"
