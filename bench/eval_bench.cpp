@@ -24,9 +24,11 @@ namespace {
 const ParameterSpace kSpace{{{"x", "", 0, 1, -5, 5}, {"y", "", 0, 1, -5, 5}}};
 
 ConfigNode task_node(int wall_ms) {
-  return ConfigNode::parse("{name: noisy_quadratic, optimum: {x: 3, y: -2}, noise_sd: 1, "
-                           "trial_wall_ms: " + std::to_string(wall_ms) + "}",
-                           "bench");
+  return ConfigNode::parse(
+      "{name: noisy_quadratic, optimum: {x: 3, y: -2}, noise_sd: 1, "
+      "trial_wall_ms: " +
+          std::to_string(wall_ms) + "}",
+      "bench");
 }
 
 std::vector<EvalJob> batch() {
@@ -42,10 +44,9 @@ void run(benchmark::State& state, Evaluator& evaluator) {
     benchmark::DoNotOptimize(r.data());
   }
   const auto evaluations = static_cast<double>(state.iterations()) * 16;
-  state.counters["trials_per_s"] =
-      benchmark::Counter(evaluations * 3, benchmark::Counter::kIsRate);
-  state.counters["us_per_evaluation"] = benchmark::Counter(
-      evaluations * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["trials_per_s"] = benchmark::Counter(evaluations * 3, benchmark::Counter::kIsRate);
+  state.counters["s_per_evaluation"] =
+      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // Args: robots, trial_wall_ms.

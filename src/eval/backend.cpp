@@ -31,9 +31,12 @@ std::string number_text(double v) {
 
 std::string backend_name(BackendKind kind) {
   switch (kind) {
-    case BackendKind::threads: return "threads";
-    case BackendKind::command: return "command";
-    case BackendKind::mpi: return "mpi";
+    case BackendKind::threads:
+      return "threads";
+    case BackendKind::command:
+      return "command";
+    case BackendKind::mpi:
+      return "mpi";
   }
   return "threads";
 }
@@ -72,11 +75,10 @@ BackendConfig read_backend_config(const ConfigNode& node) {
     name.fail("one of the backends {threads, command, mpi}");
   }
   if (b.kind == BackendKind::command) {
-    node.check_keys(
-        {"name", "command", "evaluation_time_limit_s", "start_time_limit_s", "tries"});
+    node.check_keys({"name", "command", "evaluation_time_limit_s", "start_time_limit_s", "tries"});
     b.command.command = node.get_string("command", "");
-    b.command.evaluation_time_limit_s = positive_seconds(
-        node, "evaluation_time_limit_s", b.command.evaluation_time_limit_s);
+    b.command.evaluation_time_limit_s =
+        positive_seconds(node, "evaluation_time_limit_s", b.command.evaluation_time_limit_s);
     b.command.start_time_limit_s =
         positive_seconds(node, "start_time_limit_s", b.command.start_time_limit_s);
     const std::int64_t tries = node.get_int("tries", b.command.tries);
@@ -102,8 +104,7 @@ YAML::Node backend_yaml(const BackendConfig& b) {
 }
 
 std::unique_ptr<Evaluator> make_evaluator(const BackendConfig& backend, const Task& task,
-                                          const ConfigNode& task_node,
-                                          const ParameterSpace& space,
+                                          const ConfigNode& task_node, const ParameterSpace& space,
                                           const std::filesystem::path& config_dir, int robots,
                                           std::ostream* notes) {
   switch (backend.kind) {
@@ -118,7 +119,8 @@ std::unique_ptr<Evaluator> make_evaluator(const BackendConfig& backend, const Ta
     case BackendKind::mpi: {
       MpiSession* s = MpiSession::current();
       if (!s || s->size() < 2) {
-        throw InputError("", "backend", "mpi under mpirun with at least 2 ranks (mpirun -np N "
+        throw InputError("", "backend",
+                         "mpi under mpirun with at least 2 ranks (mpirun -np N "
                          "laylearn learn ... --backend mpi: rank 0 learns, N-1 robots)",
                          s ? "1 rank" : "a program not started by mpirun");
       }

@@ -42,8 +42,7 @@ std::string default_robot_command();
 // `config_dir`). `robots` is the number of threads or robot processes; under mpi it is the
 // number of ranks less one, whatever `robots` says. Restarts of robots are noted on `notes`.
 std::unique_ptr<Evaluator> make_evaluator(const BackendConfig& backend, const Task& task,
-                                          const ConfigNode& task_node,
-                                          const ParameterSpace& space,
+                                          const ConfigNode& task_node, const ParameterSpace& space,
                                           const std::filesystem::path& config_dir, int robots,
                                           std::ostream* notes);
 

@@ -89,8 +89,8 @@ CommandEvaluator::CommandEvaluator(const Task& task, RemoteTask remote, int robo
             std::lock_guard lock(m);
             if (!error) {
               error = std::make_exception_ptr(RobotFailure(
-                  s->label() + " could not be started (command: " + options_.command + "): " +
-                  failures.back() + " (" + std::to_string(attempt) + " tries)"));
+                  s->label() + " could not be started (command: " + options_.command +
+                  "): " + failures.back() + " (" + std::to_string(attempt) + " tries)"));
             }
             return;
           }
@@ -184,8 +184,7 @@ EvalResult CommandEvaluator::run_once(Slot& slot, const EvalJob& job) {
     }
     if (reply.trial != have || have >= job.trials) {
       throw RobotFault("sent trial " + std::to_string(reply.trial) + " where trial " +
-                       std::to_string(have) + " of " + std::to_string(job.trials) +
-                       " was due");
+                       std::to_string(have) + " of " + std::to_string(job.trials) + " was due");
     }
     r.trials.push_back(std::move(reply.outcome));
   }
@@ -215,12 +214,12 @@ void CommandEvaluator::robot_loop(Slot& slot, Batch& batch) {
             for (std::size_t k = 0; k < failures.size(); ++k)
               all += "; try " + std::to_string(k + 1) + ": " + failures[k];
             throw RobotFailure(slot.label() + " (command: " + options_.command +
-                               ") failed one evaluation " + std::to_string(attempt) +
-                               " times" + all);
+                               ") failed one evaluation " + std::to_string(attempt) + " times" +
+                               all);
           }
           note("laylearn: " + slot.label() + " " + f.what() +
-               "; starting it again to rerun its evaluation (try " +
-               std::to_string(attempt + 1) + " of " + std::to_string(options_.tries) + ")");
+               "; starting it again to rerun its evaluation (try " + std::to_string(attempt + 1) +
+               " of " + std::to_string(options_.tries) + ")");
         }
       }
       // Only a complete evaluation reaches the trial log: a retried attempt leaves no trace.
@@ -245,7 +244,8 @@ std::vector<EvalResult> CommandEvaluator::evaluate(std::span<const EvalJob> jobs
   std::vector<std::thread> threads;
   const std::size_t n = std::min(slots_.size(), jobs.size());
   for (std::size_t r = 1; r < n; ++r)
-    threads.emplace_back(&CommandEvaluator::robot_loop, this, std::ref(*slots_[r]), std::ref(batch));
+    threads.emplace_back(&CommandEvaluator::robot_loop, this, std::ref(*slots_[r]),
+                         std::ref(batch));
   if (n > 0) robot_loop(*slots_[0], batch);
   for (std::thread& t : threads) t.join();
   if (batch.error) std::rethrow_exception(batch.error);

@@ -14,10 +14,10 @@
 namespace laylearn {
 
 struct CommandOptions {
-  std::string command;                    // a shell command line; one process per robot
-  double evaluation_time_limit_s = 600;   // one evaluation (all its trials), from the request
-  double start_time_limit_s = 120;        // from starting the process to its hello
-  int tries = 3;                          // times one evaluation is run before the run stops
+  std::string command;                   // a shell command line; one process per robot
+  double evaluation_time_limit_s = 600;  // one evaluation (all its trials), from the request
+  double start_time_limit_s = 120;       // from starting the process to its hello
+  int tries = 3;                         // times one evaluation is run before the run stops
 };
 
 // A robot failed an evaluation on every try: the run stops (exit status 1, not bad input).

@@ -2,7 +2,10 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <stdexcept>
 
 namespace laylearn {
@@ -12,6 +15,18 @@ MpiSession* g_session = nullptr;
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+// MPI_Probe spins on a core while it waits; robots often share cores with the learner (and
+// each other), so waiting polls with a short, growing sleep instead (at most 0.2 ms late).
+MPI_Status wait_for(int source, int tag) {
+  MPI_Status status;
+  int flag = 0;
+  for (int pause_us = 1;; pause_us = std::min(2 * pause_us, 200)) {
+    check(MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
+    if (flag) return status;
+    std::this_thread::sleep_for(std::chrono::microseconds(pause_us));
+  }
 }
 
 }  // namespace
@@ -38,14 +53,13 @@ MpiSession::~MpiSession() {
 }
 
 void MpiSession::send(int rank, MpiTag tag, const std::string& text) {
-  check(MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, rank,
-                 static_cast<int>(tag), MPI_COMM_WORLD),
+  check(MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, rank, static_cast<int>(tag),
+                 MPI_COMM_WORLD),
         "MPI_Send");
 }
 
 std::pair<int, std::string> MpiSession::receive_any(MpiTag tag) {
-  MPI_Status status;
-  check(MPI_Probe(MPI_ANY_SOURCE, static_cast<int>(tag), MPI_COMM_WORLD, &status), "MPI_Probe");
+  const MPI_Status status = wait_for(MPI_ANY_SOURCE, static_cast<int>(tag));
   int count = 0;
   MPI_Get_count(&status, MPI_CHAR, &count);
   std::string text(static_cast<std::size_t>(count), '\0');
@@ -70,8 +84,7 @@ const std::vector<HelloMessage>& MpiSession::hellos() {
 void MpiSession::serve(RobotServer& server) {
   send(0, MpiTag::hello, to_line(server.hello()));
   for (;;) {
-    MPI_Status status;
-    check(MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status), "MPI_Probe");
+    const MPI_Status status = wait_for(0, MPI_ANY_TAG);
     int count = 0;
     MPI_Get_count(&status, MPI_CHAR, &count);
     std::string text(static_cast<std::size_t>(count), '\0');

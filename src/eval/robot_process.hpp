@@ -16,7 +16,7 @@ class RobotProcess {
   using Clock = std::chrono::steady_clock;
 
   explicit RobotProcess(const std::string& command);  // runs `/bin/sh -c command`
-  ~RobotProcess();  // kills the process group and reaps the child
+  ~RobotProcess();                                    // kills the process group and reaps the child
   RobotProcess(const RobotProcess&) = delete;
   RobotProcess& operator=(const RobotProcess&) = delete;
 

@@ -173,8 +173,7 @@ EvaluateRequest parse_request(const std::string& line) {
   EvaluateRequest m;
   m.id = id_field(j);
   m.task.task = field(j, "task");
-  if (!m.task.task.is_object() || !m.task.task.contains("name") ||
-      !m.task.task["name"].is_string())
+  if (!m.task.task.is_object() || !m.task.task.contains("name") || !m.task.task["name"].is_string())
     throw ProtocolError("'task' is not an object with a 'name'");
   m.task.space = field(j, "space");
   if (!m.task.space.is_array()) throw ProtocolError("'space' is not a list");

@@ -28,8 +28,8 @@ class ProtocolError : public std::runtime_error {
 
 // What a robot needs to know about the task, the same for every request of a run.
 struct RemoteTask {
-  nlohmann::json task;   // the config's `task:` node (name and settings) as JSON
-  nlohmann::json space;  // the parameter space: [{name, unit, initial, increment, lower, upper}]
+  nlohmann::json task;     // the config's `task:` node (name and settings) as JSON
+  nlohmann::json space;    // the parameter space: [{name, unit, initial, increment, lower, upper}]
   std::string config_dir;  // absolute folder relative paths in `task` start from (on the host)
 
   std::string name() const { return task.at("name").get<std::string>(); }

@@ -15,7 +15,8 @@ RobotServer::Robot& RobotServer::robot_for(const RemoteTask& t) {
   const std::string key = t.task.dump() + '\n' + t.space.dump() + '\n' + t.config_dir;
   auto it = robots_.find(key);
   if (it != robots_.end()) return it->second;
-  const ParameterSpace space = ParameterSpace::from_config(json_to_config(t.space, "request.space"));
+  const ParameterSpace space =
+      ParameterSpace::from_config(json_to_config(t.space, "request.space"));
   Robot r;
   r.task = factory_(json_to_config(t.task, "request.task"), space, t.config_dir);
   r.worker = r.task->make_worker();
@@ -30,8 +31,8 @@ void RobotServer::handle(const std::string& request_line,
     reply.id = req.id;
     Robot& robot = robot_for(req.task);
     const Policy policy = robot.task->space().from_json(req.policy, "request.policy");
-    const auto trials = robot.worker->evaluate(
-        policy, req.trials, req.seed, [&](int k, const TrialOutcome& o) {
+    const auto trials =
+        robot.worker->evaluate(policy, req.trials, req.seed, [&](int k, const TrialOutcome& o) {
           emit(to_line(RobotReply{RobotReply::Kind::trial, req.id, k, o, {}}));
         });
     if (trials.size() != static_cast<std::size_t>(req.trials))

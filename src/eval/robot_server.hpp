@@ -27,8 +27,7 @@ class RobotServer {
   // Runs one request line, handing each reply line to `emit` as it is ready: one per trial as it
   // finishes, then done; or an error line (a malformed request, a task that cannot be built or
   // whose trial failed). It does not throw for anything the request holds.
-  void handle(const std::string& request_line,
-              const std::function<void(const std::string&)>& emit);
+  void handle(const std::string& request_line, const std::function<void(const std::string&)>& emit);
 
  private:
   struct Robot {

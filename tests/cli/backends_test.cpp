@@ -142,15 +142,16 @@ TEST_F(Backends, RobotsThatCrashHangBabbleOrGoAwayCostOnlyARetry) {
   struct Case {
     std::string mode, expected;
   };
-  for (const Case& c : {Case{"crash", "('misbehaving-crash') exited during an evaluation (exit "
-                                      "status 3, after 1 of 2 trials)"},
+  for (const Case& c : {Case{"crash",
+                             "('misbehaving-crash') exited during an evaluation (exit "
+                             "status 3, after 1 of 2 trials)"},
                         Case{"hang", "did not finish an evaluation within 1.5 s"},
                         Case{"garbage", "sent a malformed line (not JSON): 'the robot's cat"},
                         Case{"away", "('misbehaving-away') exited during an evaluation"}}) {
     // Two robots, so the other one goes on while the faulty one is restarted.
-    const Finished f =
-        learn(cfg, c.mode, {"--backend", "command", "--robots", "2", "--robot-time-limit", "1.5",
-                            "--robot-command", misbehaving(c.mode, 3)});
+    const Finished f = learn(cfg, c.mode,
+                             {"--backend", "command", "--robots", "2", "--robot-time-limit", "1.5",
+                              "--robot-command", misbehaving(c.mode, 3)});
     ASSERT_EQ(f.status, 0) << c.mode << ": " << f.err;
     EXPECT_NE(f.err.find(c.expected), std::string::npos) << f.err;
     EXPECT_NE(f.err.find("starting it again to rerun its evaluation (try 2 of 3)"),
@@ -165,8 +166,8 @@ TEST_F(Backends, ARobotThatKeepsFailingStopsTheRunCleanlyAndItResumesExactly) {
   ASSERT_EQ(learn(cfg, "clean", {}).status, 0);
   // From the 20th evaluation on (iteration 4 of 5), every evaluation hangs.
   const Finished f = learn(cfg, "broken",
-                           {"--backend", "command", "--robot-time-limit", "1", "--robot-tries",
-                            "2", "--robot-command", misbehaving("hang", 20, 1000)});
+                           {"--backend", "command", "--robot-time-limit", "1", "--robot-tries", "2",
+                            "--robot-command", misbehaving("hang", 20, 1000)});
   EXPECT_EQ(f.status, 1) << f.err;
   EXPECT_NE(f.err.find("laylearn: failed: robot 1 ('misbehaving-hang') (command: python3 "),
             std::string::npos)
@@ -198,8 +199,7 @@ TEST_F(Backends, ARobotThatCannotRunTheTaskStopsTheRunBeforeItStarts) {
        R"(echo '{"type":"hello","protocol":1,"robot":"toaster","tasks":["bernoulli"]}'; cat)"});
   EXPECT_EQ(f.status, 1) << f.err;
   EXPECT_NE(f.err.find("robot 1 ('toaster') (command: echo "), std::string::npos) << f.err;
-  EXPECT_NE(f.err.find("cannot run task 'noisy_quadratic'; it runs: bernoulli"),
-            std::string::npos)
+  EXPECT_NE(f.err.find("cannot run task 'noisy_quadratic'; it runs: bernoulli"), std::string::npos)
       << f.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out"));
 }
@@ -208,17 +208,18 @@ TEST_F(Backends, BadBackendSettingsAreBadInput) {
   const auto cfg = write("q.yaml", kQuadratic).string();
   Finished f = learn(cfg, "a", {"--backend", "carrier-pigeon"});
   EXPECT_EQ(f.status, 2);
-  EXPECT_NE(f.err.find("key '--backend': expected one of the backends {threads, command, mpi}, found "
-                       "'carrier-pigeon'"),
-            std::string::npos)
+  EXPECT_NE(
+      f.err.find("key '--backend': expected one of the backends {threads, command, mpi}, found "
+                 "'carrier-pigeon'"),
+      std::string::npos)
       << f.err;
   f = learn(cfg, "b", {"--robot-command", "true"});
   EXPECT_EQ(f.status, 2);
   EXPECT_NE(f.err.find("expected the command backend (--backend command), found the threads"),
             std::string::npos)
       << f.err;
-  const auto bad = write("bad.yaml", std::string(kQuadratic) +
-                                         "backend: {name: command, tries: 0}\n");
+  const auto bad =
+      write("bad.yaml", std::string(kQuadratic) + "backend: {name: command, tries: 0}\n");
   f = learn(bad.string(), "c", {});
   EXPECT_EQ(f.status, 2);
   EXPECT_NE(f.err.find("backend.tries"), std::string::npos) << f.err;

@@ -56,8 +56,8 @@ TEST(CommandEvaluator, ARobotAnsweringTheWrongRequestIsRetriedThenReported) {
       R"(echo '{"type":"hello","protocol":1,"robot":"liar","tasks":["noisy_quadratic"]}'; )"
       R"(read line; echo '{"type":"done","id":999999999}'; cat)";
   std::ostringstream notes;
-  CommandEvaluator robots(*task, make_remote_task(kTaskNode, kSpace, "/tmp"), 1,
-                          {liar, 5, 5, 2}, &notes);
+  CommandEvaluator robots(*task, make_remote_task(kTaskNode, kSpace, "/tmp"), 1, {liar, 5, 5, 2},
+                          &notes);
   bool called = false;
   try {
     robots.evaluate(jobs(1), [&](std::size_t, int, const TrialOutcome&) { called = true; });

@@ -12,9 +12,8 @@ using nlohmann::json;
 TEST(RobotProtocol, ARequestCarriesEverythingAndRoundTrips) {
   const ParameterSpace space{{{"x", "mm", 0, 1, -5, 5}, {"y", "", 0, 1, -5, 5}}};
   const ConfigNode task = ConfigNode::parse("{name: noisy_quadratic, optimum: {x: 1, y: 2}}", "t");
-  EvaluateRequest r{42, make_remote_task(task, space, "/runs/a"),
-                    json{{"x", 0.1}, {"y", -2.5}}, Seed(std::numeric_limits<std::uint64_t>::max()),
-                    3};
+  EvaluateRequest r{42, make_remote_task(task, space, "/runs/a"), json{{"x", 0.1}, {"y", -2.5}},
+                    Seed(std::numeric_limits<std::uint64_t>::max()), 3};
   const std::string line = to_line(r);
   // 64-bit seeds travel as decimal strings: JSON numbers are doubles to many readers.
   EXPECT_NE(line.find(R"("seed":"18446744073709551615")"), std::string::npos) << line;
