@@ -58,7 +58,8 @@ void add_learn_command(CLI::App& app) {
                          .robot_tries = opt->robot_tries};
     // Under mpirun every rank runs this command: rank 0 learns, the others are robots.
     std::unique_ptr<MpiSession> mpi;
-    if ((opt->backend && *opt->backend == "mpi") || MpiSession::launched_by_mpirun()) {
+    // Started without mpirun, `--backend mpi` is refused as bad input (make_evaluator).
+    if (MpiSession::launched_by_mpirun()) {
       mpi = std::make_unique<MpiSession>();
       if (mpi->rank() > 0) {
         RobotServer server(&make_task, task_names(),
