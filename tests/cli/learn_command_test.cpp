@@ -173,8 +173,8 @@ TEST_F(LearnCommand, RefusesBadInputWithStatusTwoAMessageAndNoOutputDirectory) {
        {"c.yaml:6: key 'space[1].name': expected a name not used before, found 'x' again"}},
       {"unknown key",
        replace("trials_per_policy: 2", "trials_per_policy: 2\niterations: 5"),
-       {"c.yaml:9: key 'iterations': expected one of the keys {layer, seed, robots, backend, task, space, "
-        "space_file, "
+       {"c.yaml:9: key 'iterations': expected one of the keys {layer, seed, robots, backend, task, "
+        "space, space_file, "
         "learner, trials_per_policy, budget, final_trials}, found the unknown key 'iterations'"}},
       {"unknown learner key",
        replace("include_base: false", "include_base: false, eta: 2"),

@@ -42,7 +42,8 @@ class LearningRun : public testing::TempDirTest {
   LearnSummary run(const std::string& config_text, const std::string& out, bool resume = false) {
     std::ostringstream progress;
     return run_learning(
-        {write("config.yaml", config_text), dir_ / out, std::nullopt, std::nullopt, resume, {}, {}, {}, {}},
+        {write("config.yaml", config_text), dir_ / out, std::nullopt, std::nullopt, resume, {}, {},
+         {}, {}},
         progress);
   }
   std::string error_of(const std::string& config_text, const std::string& out,
