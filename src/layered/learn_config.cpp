@@ -73,7 +73,8 @@ LearnConfig read_learn_config(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::load_file(file.string());
   root.check_keys({"layer", "seed", "robots", "backend", "task", "space", "space_file", "learner",
                    "trials_per_policy", "budget", "final_trials"});
-  LearnConfig c{file, "", 1, 1, {}, root.at("task"), ParameterSpace(), root.at("learner"), 1, {}, 1};
+  LearnConfig c{file, "", 1, 1, {}, root.at("task"), ParameterSpace(), root.at("learner"),
+                1,    {}, 1};
   c.task.expect_map();
   c.learner.expect_map();
   c.space = read_space(root, c.dir());
