@@ -6,6 +6,7 @@ add_executable(laylearn
   learn_command.cpp
   report_command.cpp
   robot_command.cpp
+  robot_serve_command.cpp
   run_command.cpp
   version_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -12,5 +12,6 @@ void add_robot_commands(CLI::App& app);
 void add_gait_commands(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_robot_serve_command(CLI::App& app);  // after add_robot_commands
 
 }  // namespace laylearn::cli

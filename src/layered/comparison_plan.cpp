@@ -150,6 +150,7 @@ LearnConfig ComparePlan::run_config(std::size_t learner, int seed) const {
                      base.layer,
                      static_cast<std::uint64_t>(seed),
                      base.robots,
+                     base.backend,
                      base.task,
                      base.space,
                      learner_nodes.at(learner),

@@ -162,11 +162,9 @@ Experiment read_experiment(const fs::path& file) {
   for (const ConfigNode& node : list.items()) {
     node.expect_map();
     node.check_keys(kLayerKeys);
-    Layer layer{
-        node.at("name").as_string(),
-        LearnConfig{
-            file, "", 1, 1, node.at("task"), ParameterSpace(), node.at("learner"), 1, {}, 1},
-        {}};
+    const BackendConfig backend;  // the experiment's, set for every layer by the stack
+    LearnConfig config{file, "", 1, 1, backend, node.at("task"), ParameterSpace(), node.at("learner"), 1, {}, 1};
+    Layer layer{node.at("name").as_string(), std::move(config), {}};
     if (!folder_safe(layer.name)) {
       node.at("name").fail("a layer name of letters, digits, '_', '-' or '.' (a folder name)");
     }
@@ -261,7 +259,7 @@ YAML::Node check_experiment(const Experiment& e) {
     const YAML::Node full = resolved_config(c, learner->settings());
     for (const auto& kv : full) {
       const std::string key = kv.first.Scalar();
-      if (key == "layer" || key == "seed" || key == "robots") continue;
+      if (key == "layer" || key == "seed" || key == "robots" || key == "backend") continue;
       out[key] = kv.second;
     }
     for (const LayerUse& u : layer.uses) out["task"].remove(u.setting);

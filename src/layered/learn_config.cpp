@@ -57,7 +57,7 @@ std::string diff(const YAML::Node& a, const YAML::Node& b, const std::string& pa
     for (const auto& kv : a) keys.insert(kv.first.Scalar());
     for (const auto& kv : b) keys.insert(kv.first.Scalar());
     for (const std::string& k : keys) {
-      if (path.empty() && k == "robots") continue;
+      if (path.empty() && (k == "robots" || k == "backend")) continue;
       const std::string sub = path.empty() ? k : path + "." + k;
       if (!a[k].IsDefined() || !b[k].IsDefined()) return sub;
       std::string d = diff(a[k], b[k], sub);
@@ -97,14 +97,16 @@ int read_robots(const ConfigNode& node) { return bounded_int(node, 1, 1024); }
 
 LearnConfig read_learn_config(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::load_file(file.string());
-  root.check_keys({"layer", "seed", "robots", "task", "space", "space_file", "learner",
+  root.check_keys({"layer", "seed", "robots", "backend", "task", "space", "space_file", "learner",
                    "trials_per_policy", "budget", "final_trials"});
-  LearnConfig c{file, "", 1, 1, root.at("task"), ParameterSpace(), root.at("learner"), 1, {}, 1};
+  LearnConfig c{file, "", 1, 1, {}, root.at("task"), ParameterSpace(), root.at("learner"),
+                1,    {}, 1};
   read_layer_settings(root, c);
   c.layer = root.get_string("layer", c.task.at("name").as_string());
   if (c.layer.empty()) root.at("layer").fail("a non-empty layer name");
   if (auto s = root.get("seed")) c.seed = read_seed(*s);
   if (auto r = root.get("robots")) c.robots = read_robots(*r);
+  if (auto b = root.get("backend")) c.backend = read_backend_config(*b);
   return c;
 }
 
@@ -113,6 +115,7 @@ YAML::Node resolved_config(const LearnConfig& c, const nlohmann::json& learner_s
   out["layer"] = scalar(c.layer);
   out["seed"] = scalar(std::to_string(c.seed));
   out["robots"] = scalar(std::to_string(c.robots));
+  out["backend"] = backend_yaml(c.backend);
   out["task"] = YAML::Clone(c.task.yaml());
   YAML::Node space(YAML::NodeType::Sequence);
   for (const Dimension& d : c.space.dimensions()) {

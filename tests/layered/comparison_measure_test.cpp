@@ -33,9 +33,10 @@ class ComparisonMeasure : public testing::TempDirTest {
   void SetUp() override {
     TempDirTest::SetUp();
     std::ostringstream progress;
-    run_learning(
-        LearnRequest{write("c.yaml", kConfig), dir_ / "run", std::nullopt, std::nullopt, false},
-        progress);
+    LearnRequest request;
+    request.config = write("c.yaml", kConfig);
+    request.out = dir_ / "run";
+    run_learning(request, progress);
   }
   const ParameterSpace space_{{{"x", "", 0, 0.5, -10, 10}, {"y", "", 0, 0.5, -10, 10}}};
 };
