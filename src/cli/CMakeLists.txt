@@ -1,9 +1,10 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.hpp @ONLY)
 add_executable(laylearn
   main.cpp
+  acquisition_command.cpp
   learn_command.cpp
   robot_command.cpp
   version_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(laylearn PRIVATE laylearn_core laylearn_robot laylearn_layered CLI11::CLI11 laylearn_warnings)
+target_link_libraries(laylearn PRIVATE laylearn_core laylearn_robot laylearn_layered laylearn_tasks laylearn_eval CLI11::CLI11 laylearn_warnings)
 target_compile_definitions(laylearn PRIVATE LAYLEARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   laylearn::cli::add_version_command(app);
   laylearn::cli::add_learn_command(app);
   laylearn::cli::add_robot_commands(app);
+  laylearn::cli::add_acquisition_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

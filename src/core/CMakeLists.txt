@@ -7,6 +7,7 @@ add_library(laylearn_core
   policy_file.cpp
   rng.cpp
   seed.cpp
+  stats.cpp
   task.cpp)
 target_include_directories(laylearn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(laylearn_core

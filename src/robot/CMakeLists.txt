@@ -16,7 +16,12 @@ add_library(laylearn_robot
   head_tracker.cpp
   localisation.cpp
   perception.cpp
-  perception_config.cpp)
+  perception_config.cpp
+  # the motions of ball acquisition
+  ball_search.cpp
+  capture_motion.cpp
+  kick_motion.cpp
+  turn_motion.cpp)
 target_include_directories(laylearn_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(laylearn_robot
   PUBLIC laylearn_core mujoco::mujoco

@@ -1,5 +1,8 @@
 add_library(laylearn_tasks
+  acquisition_behaviour.cpp
   acquisition_policy.cpp
+  acquisition_worker.cpp
+  ball_acquisition.cpp
   benchmark_tasks.cpp
   task_registry.cpp)
 target_link_libraries(laylearn_tasks PUBLIC laylearn_core laylearn_robot PRIVATE laylearn_warnings)

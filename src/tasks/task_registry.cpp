@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "core/format.hpp"
+#include "tasks/ball_acquisition.hpp"
 #include "tasks/benchmark_tasks.hpp"
 
 namespace laylearn {
@@ -16,6 +17,7 @@ const std::vector<std::pair<std::string, Factory>>& table() {
   static const std::vector<std::pair<std::string, Factory>> t = {
       {"noisy_quadratic", &make_noisy_quadratic},
       {"bernoulli", &make_bernoulli},
+      {"ball_acquisition", &make_ball_acquisition},
   };
   return t;
 }

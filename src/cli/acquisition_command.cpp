@@ -1,0 +1,132 @@
+// laylearn acquisition evaluate [--policy FILE] --gait FILE --trials N [--seed K] [--robots R]
+//                               [--mode continuous|reset] [--trace FILE] [--json]
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "core/errors.hpp"
+#include "core/format.hpp"
+#include "core/policy_file.hpp"
+#include "core/stats.hpp"
+#include "eval/evaluator.hpp"
+#include "robot/gait_file.hpp"
+#include "robot/perception_config.hpp"
+#include "tasks/ball_acquisition.hpp"
+
+namespace laylearn::cli {
+namespace {
+
+constexpr int kTrialsPerEvaluation = 12;  // as in learning (Fig. 4, n = 12)
+
+struct EvaluateOptions {
+  std::optional<std::string> policy, trace;
+  std::string gait, mode = "continuous";
+  int trials = 0, robots = 1;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+void evaluate(const EvaluateOptions& o) {
+  // Everything is read and checked before any trial runs.
+  const std::string policy_path = o.policy ? *o.policy : initial_acquisition_path();
+  const ParameterSpace& space = acquisition_space();
+  const Policy policy = read_policy_file(policy_path, space);
+  BallAcquisitionSettings s;
+  if (!std::filesystem::is_regular_file(o.gait)) {
+    throw InputError("", "--gait", "an existing gait file", "'" + o.gait + "', which does not exist");
+  }
+  s.gait_file = o.gait;
+  s.gait = read_gait_file(o.gait);
+  s.mode = o.mode == "reset" ? AcquisitionMode::reset : AcquisitionMode::continuous;
+  s.perception = load_perception_config((std::filesystem::path(configs_dir()) / "perception.yaml").string());
+  BallAcquisition task(space, s);
+  task.set_tracing(o.trace.has_value());
+  std::filesystem::path trace_tmp;
+  std::ofstream trace_out;
+  if (o.trace) {
+    trace_tmp = std::filesystem::path(*o.trace).concat(".tmp");
+    trace_out.open(trace_tmp, std::ios::binary | std::ios::trunc);
+    if (!trace_out) throw InputError("", "--trace", "a file that can be written", "'" + *o.trace + "'");
+  }
+
+  // Evaluations of 12 trials, seeded by their index, so the result is the same for any --robots.
+  std::vector<EvalJob> jobs;
+  const Seed root = Seed(o.seed).child("evaluate");
+  for (int done = 0, j = 0; done < o.trials; ++j) {
+    const int n = std::min(kTrialsPerEvaluation, o.trials - done);
+    jobs.push_back({policy, n, root.child(static_cast<std::uint64_t>(j))});
+    done += n;
+  }
+  ThreadEvaluator evaluator(task, o.robots);
+  const std::vector<EvalResult> results = evaluator.evaluate(jobs, nullptr);
+
+  long successes = 0, near = 0, near_ok = 0;
+  double robot_seconds = 0;
+  for (const EvalResult& r : results) {
+    robot_seconds += r.robot_seconds;
+    for (const TrialOutcome& t : r.trials) {
+      const bool ok = t.value > 0.5;
+      successes += ok;
+      if (t.detail.value("near_wall", false)) {
+        ++near;
+        near_ok += ok;
+      }
+    }
+  }
+  if (o.trace) {
+    for (const EvalJob& job : jobs) trace_out << task.traces().take(job.seed.value());
+    trace_out.close();
+    if (!trace_out) throw std::runtime_error("could not write " + trace_tmp.string());
+    std::filesystem::rename(trace_tmp, *o.trace);
+  }
+  const auto [lo, hi] = wilson_interval(successes, o.trials);
+  const double rate = static_cast<double>(successes) / o.trials;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["trials"] = o.trials;
+    j["successes"] = successes;
+    j["success_rate"] = rate;
+    j["ci95"] = {lo, hi};
+    j["near_wall"] = {{"trials", near}, {"successes", near_ok}};
+    j["open_field"] = {{"trials", o.trials - near}, {"successes", successes - near_ok}};
+    j["robot_seconds"] = robot_seconds;
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::cout << successes << " captures in " << o.trials << " trials: " << fmt_num(100 * rate)
+              << "% (95% CI " << fmt_num(100 * lo) << "-" << fmt_num(100 * hi) << "%); near a wall "
+              << near_ok << "/" << near << ", open field " << successes - near_ok << "/"
+              << o.trials - near << "; " << fmt_num(robot_seconds) << " s of robot time" << std::endl;
+  }
+}
+
+}  // namespace
+
+void add_acquisition_commands(CLI::App& app) {
+  auto* family = app.add_subcommand("acquisition", "Ball acquisition (layer 2, docs/acquisition.md)");
+  family->require_subcommand(1);
+  auto* cmd = family->add_subcommand(
+      "evaluate", "Run a ball-acquisition policy's trials on a gait and report its success rate");
+  auto o = std::make_shared<EvaluateOptions>();
+  cmd->add_option("--policy", o->policy,
+                  "Acquisition policy file (default: the paper's initial policy, "
+                  "configs/acquisition-initial.yaml)");
+  cmd->add_option("--gait", o->gait, "The gait file to walk on")->required();
+  cmd->add_option("--trials", o->trials, "Number of trials (run as evaluations of 12)")
+      ->required()
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed", o->seed, "Seed (evaluation j uses Seed(K).child(\"evaluate\").child(j))");
+  cmd->add_option("--robots", o->robots, "Robots evaluating in parallel")->check(CLI::Range(1, 1024));
+  cmd->add_option("--mode", o->mode, "continuous (trials follow on) or reset (placed anew each trial)")
+      ->check(CLI::IsMember({"continuous", "reset"}));
+  cmd->add_option("--trace", o->trace, "Write a JSONL trace, one line per camera frame");
+  cmd->add_flag("--json", o->json, "Print the result as JSON");
+  cmd->callback([o] { evaluate(*o); });
+}
+
+}  // namespace laylearn::cli

@@ -1,0 +1,147 @@
+#include "tasks/acquisition_worker.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "robot/field_geometry.hpp"
+#include "robot/walk_engine.hpp"
+
+namespace laylearn {
+namespace {
+
+double r1(double v) { return std::round(v * 10) / 10; }
+
+nlohmann::ordered_json trace_line(double t, int trial, const Robot& robot,
+                                  const AcquisitionBehaviour& b,
+                                  const std::vector<const char*>& events) {
+  const TorsoPose p = robot.torso_pose();
+  const Robot::BallState ball = robot.ball();
+  const HeadAngles h = b.measured_head();
+  const BallPercept& s = b.percept();
+  nlohmann::ordered_json j;
+  j["t"] = std::round(t * 1000) / 1000;
+  j["trial"] = trial;
+  j["robot"] = {{"x_mm", r1(p.x_mm)}, {"y_mm", r1(p.y_mm)}, {"heading_deg", r1(p.heading_deg)}};
+  j["ball"] = {{"x_mm", r1(ball.x_mm)}, {"y_mm", r1(ball.y_mm)}};
+  j["head"] = {{"tilt_deg", r1(h.tilt_deg)}, {"pan_deg", r1(h.pan_deg)}, {"nod_deg", r1(h.nod_deg)}};
+  j["percept"] = {{"seen", s.seen},
+                  {"angle_deg", r1(s.valid ? s.ball.angle_deg : 0)},
+                  {"distance_mm", r1(s.valid ? s.ball.distance_mm : 0)}};
+  j["state"] = state_name(b.state());
+  j["events"] = nlohmann::ordered_json::array();
+  for (const char* e : events) j["events"].push_back(e);
+  return j;
+}
+
+}  // namespace
+
+AcquisitionWorker::AcquisitionWorker(const BallAcquisition& task)
+    : task_(task), robot_(task.model()), stance_(WalkEngine(task.settings().gait).stance(default_stance())) {}
+
+void AcquisitionWorker::place_at_random(Rng& rng) {
+  const BallAcquisitionSettings& s = task_.settings();
+  const double hx = field::kHalfLengthMm, hy = field::kHalfWidthMm;
+  double rx = 0, ry = 0;
+  do {
+    rx = rng.uniform(-hx, hx);
+    ry = rng.uniform(-hy, hy);
+  } while (!inside_field(rx, ry) || distance_to_nearest_wall_mm(rx, ry) < s.robot_wall_clearance_mm);
+  const double heading = rng.uniform(-180, 180);
+  double bx = 0, by = 0;
+  do {
+    bx = rng.uniform(-hx, hx);
+    by = rng.uniform(-hy, hy);
+  } while (!inside_field(bx, by) || distance_to_nearest_wall_mm(bx, by) < s.ball_wall_clearance_mm ||
+           std::hypot(bx - rx, by - ry) < s.min_separation_mm);
+  robot_.reset(rx, ry, heading, stance_, bx, by);
+}
+
+std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int trials,
+                                                      const Seed& seed,
+                                                      const TrialCallback& on_trial) {
+  const BallAcquisitionSettings& s = task_.settings();
+  const AcquisitionParams params = AcquisitionParams::from_policy(task_.space(), policy);
+  const double dt = RobotModel::kFrameSeconds;
+  std::string trace;
+  std::vector<TrialOutcome> out;
+
+  // The world is set up from the seed alone, whatever this robot ran before.
+  Rng first_placement(seed.child(0).child("placement"));
+  place_at_random(first_placement);
+  Rng perception_stream(seed.child(0)), localisation_stream(seed.child(0));  // re-seeded per trial
+  AcquisitionBehaviour behaviour(robot_, s.gait, params, s.perception, s.behaviour, perception_stream,
+                                 localisation_stream);
+  double t = 0;  // robot time since the evaluation started
+  for (int k = 0; k < trials; ++k) {
+    const Seed trial_seed = seed.child(static_cast<std::uint64_t>(k));
+    perception_stream = ball_perception_rng(trial_seed);
+    localisation_stream = localisation_rng(trial_seed);
+    if (s.mode == AcquisitionMode::reset && k > 0) {
+      Rng placement(trial_seed.child("placement"));
+      place_at_random(placement);
+      behaviour.restart_senses();
+    }
+    behaviour.begin_trial();
+    const Robot::BallState ball0 = robot_.ball();
+    const double wall_mm = distance_to_nearest_wall_mm(ball0.x_mm, ball0.y_mm);
+    const BallPolar start = behaviour.true_ball();
+    const double t0 = t;
+    double attempt_t = -1;
+    bool over = false, timed_out = false, fell = false;
+    std::vector<const char*> pending;
+    while (!over) {
+      const BehaviourFrame f = behaviour.step();
+      pending.insert(pending.end(), f.events.begin(), f.events.end());
+      if (attempt_t < 0 && behaviour.attempted()) attempt_t = t - t0;
+      if (f.camera_frame && task_.tracing()) {
+        trace += trace_line(t, k, robot_, behaviour, pending).dump() + "\n";
+        pending.clear();
+      }
+      robot_.step_frame();
+      t += dt;
+      over = f.trial_over;
+      if (!over && !behaviour.attempted() && t - t0 >= s.time_limit_s) {
+        timed_out = over = true;
+        pending.push_back("failure");
+      }
+      if (robot_.fallen()) {
+        // Stood up where it lies (a human would), the ball left where it is; the trial is lost
+        // unless the sensor had already reported a capture.
+        const TorsoPose p = robot_.torso_pose();
+        const Robot::BallState b = robot_.ball();
+        robot_.reset(p.x_mm, p.y_mm, p.heading_deg, stance_, b.x_mm, b.y_mm);
+        behaviour.restart_senses();
+        fell = true;
+        if (!over) pending.push_back("failure");
+        over = true;
+      }
+    }
+    if (!pending.empty() && task_.tracing()) trace += trace_line(t, k, robot_, behaviour, pending).dump() + "\n";
+
+    TrialOutcome o;
+    o.value = behaviour.captured() ? 1.0 : 0.0;
+    o.robot_seconds = t - t0;
+    o.detail["near_wall"] = wall_mm < s.near_wall_mm;
+    o.detail["ball_wall_mm"] = r1(wall_mm);
+    o.detail["start_ball_distance_mm"] = r1(start.distance_mm);
+    o.detail["start_ball_angle_deg"] = r1(start.angle_deg);
+    o.detail["attempted"] = behaviour.attempted();
+    o.detail["timed_out"] = timed_out;
+    o.detail["fell"] = fell;
+    if (behaviour.attempted()) {
+      o.detail["time_to_attempt_s"] = std::round(attempt_t * 1000) / 1000;
+      o.detail["attempt_percept_distance_mm"] = r1(behaviour.attempt_percept().ball.distance_mm);
+      o.detail["attempt_percept_angle_deg"] = r1(behaviour.attempt_percept().ball.angle_deg);
+      o.detail["attempt_true_distance_mm"] = r1(behaviour.attempt_truth().distance_mm);
+      o.detail["attempt_true_angle_deg"] = r1(behaviour.attempt_truth().angle_deg);
+      o.detail["sensed_tilt_deg"] = r1(behaviour.sensed_tilt_deg());
+    }
+    if (on_trial) on_trial(k, o);
+    out.push_back(std::move(o));
+  }
+  if (task_.tracing()) task_.traces().put(seed.value(), std::move(trace));
+  return out;
+}
+
+}  // namespace laylearn

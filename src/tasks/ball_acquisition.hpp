@@ -1,0 +1,94 @@
+// The ball-acquisition task (Fidelman & Stone, Fig. 4; docs/acquisition.md): 12 trials per
+// policy on the simulated ERS-7 in the walled field, each a Fig. 4 trial (locate the ball,
+// approach, capture, sense, kick, turn 180); score = captures / trials.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "core/config_node.hpp"
+#include "core/parameter_space.hpp"
+#include "core/task.hpp"
+#include "robot/gait_params.hpp"
+#include "robot/model.hpp"
+#include "robot/perception_config.hpp"
+#include "tasks/acquisition_behaviour.hpp"
+
+namespace laylearn {
+
+std::string acquisition_space_path();       // configs/acquisition-space.yaml
+std::string initial_acquisition_path();     // configs/acquisition-initial.yaml
+const ParameterSpace& acquisition_space();  // read once; InputError if the file is bad
+
+enum class AcquisitionMode {
+  continuous,  // placed at random once per evaluation; each trial starts where the last ended
+  reset,       // placed at random before every trial
+};
+
+struct BallAcquisitionSettings {
+  std::string gait_file;  // for logs; `gait` holds its values
+  GaitParams gait;
+  AcquisitionMode mode = AcquisitionMode::continuous;
+  // A trial that has not reached a capture attempt after this much robot time is a failure.
+  double time_limit_s = 60;
+  // A trial starts "near a wall" when the ball's centre is closer than this to a wall face.
+  double near_wall_mm = 200;
+  // Random placement: the robot's body-frame origin at least this far from every wall face, the
+  // ball's centre at least ball_wall_clearance_mm from one, and the two at least
+  // min_separation_mm apart.
+  double robot_wall_clearance_mm = 250;
+  double ball_wall_clearance_mm = 50;
+  double min_separation_mm = 400;
+  PerceptionConfig perception;
+  BehaviourSettings behaviour;
+  std::string scene;  // default: models/scene.xml
+};
+
+// Trace lines (docs/acquisition.md) per evaluation, keyed by the evaluation's seed, filled by the
+// workers when tracing is on.
+class AcquisitionTraceStore {
+ public:
+  void put(std::uint64_t seed, std::string lines);
+  std::string take(std::uint64_t seed);  // "" if none
+
+ private:
+  std::mutex mutex_;
+  std::map<std::uint64_t, std::string> by_seed_;
+};
+
+class BallAcquisition final : public Task {
+ public:
+  BallAcquisition(ParameterSpace space, BallAcquisitionSettings settings);
+  std::string name() const override { return "ball_acquisition"; }
+  const ParameterSpace& space() const override { return space_; }
+  std::string score_unit() const override { return "success rate"; }
+  std::unique_ptr<Worker> make_worker() const override;
+
+  const BallAcquisitionSettings& settings() const { return settings_; }
+  const std::shared_ptr<const RobotModel>& model() const { return model_; }
+  // With tracing on, every evaluation leaves its JSONL trace in traces().
+  void set_tracing(bool on) { tracing_ = on; }
+  bool tracing() const { return tracing_; }
+  AcquisitionTraceStore& traces() const { return *traces_; }
+
+ private:
+  ParameterSpace space_;
+  BallAcquisitionSettings settings_;
+  std::shared_ptr<const RobotModel> model_;
+  bool tracing_ = false;
+  std::shared_ptr<AcquisitionTraceStore> traces_;
+};
+
+// The task node's settings: gait (required; relative to config_dir or absolute), mode,
+// time_limit_s, near_wall_mm, perception (a perception config file, relative to config_dir).
+// Unknown keys, bad values, a missing or bad gait or perception file are InputErrors.
+BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
+                                                      const std::filesystem::path& config_dir);
+std::unique_ptr<Task> make_ball_acquisition(const ConfigNode& node, const ParameterSpace& space,
+                                            const std::filesystem::path& config_dir);
+
+}  // namespace laylearn

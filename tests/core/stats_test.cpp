@@ -1,0 +1,50 @@
+// Wilson's score interval against values worked by hand from its formula:
+// centre = (p + z^2/2n) / (1 + z^2/n), half-width = z / (1 + z^2/n) * sqrt(p(1-p)/n + z^2/4n^2).
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "core/stats.hpp"
+
+namespace laylearn {
+namespace {
+
+TEST(WilsonInterval, TwentySixOfAHundred) {
+  // p = 0.26, z^2 = 3.8416: centre 0.27876 / 1.038416 = 0.268884, half 0.084837.
+  const auto [lo, hi] = wilson_interval(26, 100);
+  EXPECT_NEAR(lo, 0.18405, 1e-4);
+  EXPECT_NEAR(hi, 0.35371, 1e-4);
+}
+
+TEST(WilsonInterval, NoSuccessesStillHasAnUpperBound) {
+  // p = 0: the interval is [0, z^2 / (n + z^2)] = [0, 3.8416 / 13.8416].
+  const auto [lo, hi] = wilson_interval(0, 10);
+  EXPECT_NEAR(lo, 0.0, 1e-12);
+  EXPECT_NEAR(hi, 0.277540, 1e-5);
+}
+
+TEST(WilsonInterval, AllSuccessesMirrorsNone) {
+  const auto [lo, hi] = wilson_interval(10, 10);
+  EXPECT_NEAR(lo, 1 - 0.277540, 1e-5);
+  EXPECT_NEAR(hi, 1.0, 1e-12);
+}
+
+TEST(WilsonInterval, OtherQuantile) {
+  // z = 1 (68%), 5 of 20: p = 0.25, centre (0.25 + 0.025) / 1.05 = 0.261905,
+  // half = (1/1.05) sqrt(0.009375 + 0.000625) = 0.095238.
+  const auto [lo, hi] = wilson_interval(5, 20, 1.0);
+  EXPECT_NEAR(lo, 0.166667, 1e-5);
+  EXPECT_NEAR(hi, 0.357143, 1e-5);
+}
+
+TEST(WilsonInterval, RefusesImpossibleCounts) {
+  EXPECT_THROW(wilson_interval(3, 2), std::invalid_argument);
+  EXPECT_THROW(wilson_interval(-1, 2), std::invalid_argument);
+  EXPECT_THROW(wilson_interval(1, 2, 0.0), std::invalid_argument);
+  const auto [lo, hi] = wilson_interval(0, 0);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_EQ(hi, 1.0);
+}
+
+}  // namespace
+}  // namespace laylearn
