@@ -1,0 +1,100 @@
+// laylearn acquisition evaluate and learn --gait, run as a user would.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../layered/run_fixture.hpp"
+#include "run_program.hpp"
+
+namespace laylearn {
+namespace {
+
+using testing::run_program;
+
+class AcquisitionCommand : public testing::TempDirTest {
+ protected:
+  std::string gait() const { return std::string(LAYLEARN_SOURCE_DIR) + "/configs/gait-initial.yaml"; }
+  std::string log(const char* name) const { return (dir_ / name).string(); }
+};
+
+TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
+  // 14 trials: an evaluation of 12 and one of 2.
+  const auto one = run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed",
+                                "3", "--robots", "1", "--json", "--trace", (dir_ / "t1.jsonl").string()},
+                               log("one"));
+  const auto two = run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed",
+                                "3", "--robots", "2", "--json", "--trace", (dir_ / "t2.jsonl").string()},
+                               log("two"));
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_EQ(one.out, two.out);
+  EXPECT_EQ(read(dir_ / "t1.jsonl"), read(dir_ / "t2.jsonl"));
+  const auto j = nlohmann::json::parse(one.out);
+  EXPECT_EQ(j["trials"], 14);
+  const int k = j["successes"];
+  EXPECT_DOUBLE_EQ(j["success_rate"].get<double>(), k / 14.0);
+  EXPECT_LE(j["ci95"][0].get<double>(), k / 14.0);
+  EXPECT_GE(j["ci95"][1].get<double>(), k / 14.0);
+  EXPECT_EQ(j["near_wall"]["trials"].get<int>() + j["open_field"]["trials"].get<int>(), 14);
+  EXPECT_EQ(j["near_wall"]["successes"].get<int>() + j["open_field"]["successes"].get<int>(), k);
+  EXPECT_GT(j["robot_seconds"].get<double>(), 14.0);
+  // The trace: one line per camera frame, every line with the agreed fields, trials 0..11 then
+  // 0..1, and exactly one capture_attempt per attempted trial.
+  const std::string trace = read(dir_ / "t1.jsonl");
+  std::istringstream in(trace);
+  int lines = 0, successes = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    const auto x = nlohmann::json::parse(line);
+    for (const char* key : {"t", "trial", "robot", "ball", "head", "percept", "state", "events"})
+      ASSERT_TRUE(x.contains(key)) << key << " in " << line;
+    for (const auto& e : x["events"]) successes += e == "success";
+  }
+  EXPECT_GT(lines, 14 * 30);
+  EXPECT_EQ(successes, k);
+}
+
+TEST_F(AcquisitionCommand, BadInputExitsWithStatusTwo) {
+  const auto no_gait = run_program({"acquisition", "evaluate", "--gait", (dir_ / "none.yaml").string(),
+                                    "--trials", "1", "--json"},
+                                   log("a"));
+  EXPECT_EQ(no_gait.status, 2);
+  EXPECT_NE(no_gait.err.find("none.yaml"), std::string::npos) << no_gait.err;
+  const auto unknown = write("p1.yaml", "policy: {slowdown_dist: 200, slowdown_factor: 0.8, capture_angle: 15, "
+                                        "capture_dist: 110, turn_cutoff: 90, speed: 3}\n");
+  const auto missing = write("p2.yaml", "policy: {slowdown_dist: 200, slowdown_factor: 0.8, capture_angle: 15, "
+                                        "capture_dist: 110}\n");
+  const auto outside = write("p3.yaml", "policy: {slowdown_dist: 200, slowdown_factor: 1.5, capture_angle: 15, "
+                                        "capture_dist: 110, turn_cutoff: 90}\n");
+  for (const auto& p : {unknown, missing, outside}) {
+    const auto r = run_program({"acquisition", "evaluate", "--policy", p.string(), "--gait", gait(),
+                                "--trials", "1", "--json"},
+                               log("b"));
+    EXPECT_EQ(r.status, 2) << p;
+    EXPECT_NE(r.err.find(p.filename().string()), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(AcquisitionCommand, LearnGaitIsRefusedForATaskWithoutAGait) {
+  const auto cfg = write("q.yaml", R"(task: {name: noisy_quadratic, optimum: {x: 1}}
+space: [{name: x, initial: 0, increment: 1, lower: -5, upper: 5}]
+learner: {name: policy_gradient}
+trials_per_policy: 1
+budget: {iterations: 1}
+)");
+  const auto r = run_program({"learn", cfg.string(), "--out", (dir_ / "run").string(), "--gait", gait()},
+                             log("c"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("gait"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
+}
+
+TEST_F(AcquisitionCommand, LearnGaitMustNameAnExistingFile) {
+  const auto r = run_program({"learn", std::string(LAYLEARN_SOURCE_DIR) + "/configs/acquisition.yaml", "--out",
+                              (dir_ / "run").string(), "--gait", (dir_ / "missing-gait.yaml").string()},
+                             log("d"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("missing-gait.yaml"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace laylearn

@@ -1,0 +1,93 @@
+// The ball-acquisition task: its settings are checked, it is registered, and an evaluation is a
+// pure function of (policy, trials, seed) on a fresh or a reused robot.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/config_node.hpp"
+#include "core/errors.hpp"
+#include "core/policy_file.hpp"
+#include "robot/gait_file.hpp"
+#include "tasks/ball_acquisition.hpp"
+#include "tasks/task_registry.hpp"
+
+namespace laylearn {
+namespace {
+
+const std::filesystem::path kConfigs = configs_dir();
+
+ConfigNode task_node(const std::string& yaml) { return ConfigNode::parse(yaml, "test.yaml"); }
+
+const BallAcquisition& task() {
+  static const auto t = make_task(task_node("{name: ball_acquisition, gait: gait-initial.yaml}"),
+                                  acquisition_space(), kConfigs);
+  return dynamic_cast<const BallAcquisition&>(*t);
+}
+
+TEST(BallAcquisitionSettings, ReadFromTheTaskNode) {
+  const BallAcquisitionSettings s = read_ball_acquisition_settings(
+      task_node("{name: ball_acquisition, gait: gait-initial.yaml, mode: reset, time_limit_s: 30, "
+                "near_wall_mm: 150, perception: perception.yaml}"),
+      kConfigs);
+  EXPECT_EQ(s.mode, AcquisitionMode::reset);
+  EXPECT_EQ(s.time_limit_s, 30);
+  EXPECT_EQ(s.near_wall_mm, 150);
+  EXPECT_EQ(s.gait.locus_time, read_gait_file(initial_gait_path()).locus_time);
+  EXPECT_EQ(s.perception.ball.persist_frames, 4);
+}
+
+TEST(BallAcquisitionSettings, BadSettingsAreRefused) {
+  for (const char* bad : {"{name: ball_acquisition}",                                   // no gait
+                          "{name: ball_acquisition, gait: no-such-gait.yaml}",         // missing file
+                          "{name: ball_acquisition, gait: gait-initial.yaml, mode: sometimes}",
+                          "{name: ball_acquisition, gait: gait-initial.yaml, time_limit_s: 0}",
+                          "{name: ball_acquisition, gait: gait-initial.yaml, near_wall: 200}",
+                          "{name: ball_acquisition, gait: gait-initial.yaml, perception: nope.yaml}"}) {
+    EXPECT_THROW(read_ball_acquisition_settings(task_node(bad), kConfigs), InputError) << bad;
+  }
+}
+
+TEST(BallAcquisition, TheInitialPolicyFileIsTableIII) {
+  const Policy p = read_policy_file(initial_acquisition_path(), acquisition_space());
+  const AcquisitionParams a = AcquisitionParams::from_policy(acquisition_space(), p);
+  EXPECT_EQ(a.slowdown_dist, 200);
+  EXPECT_EQ(a.slowdown_factor, 0.8);
+  EXPECT_EQ(a.capture_angle, 15);
+  EXPECT_EQ(a.capture_dist, 110);
+  EXPECT_EQ(a.turn_cutoff, 90);
+  EXPECT_EQ(acquisition_space().initial(), p);
+}
+
+TEST(BallAcquisition, AnEvaluationIsTheSameOnAFreshAndOnAReusedRobot) {
+  const Policy p = acquisition_space().initial();
+  const Seed seed = Seed(7).child("evaluate").child(0);
+  const auto fresh = task().make_worker()->evaluate(p, 2, seed, nullptr);
+  auto reused = task().make_worker();
+  reused->evaluate(p, 1, Seed(99), nullptr);  // something else first
+  const auto again = reused->evaluate(p, 2, seed, nullptr);
+  ASSERT_EQ(fresh.size(), 2u);
+  EXPECT_EQ(fresh, again);
+  for (const TrialOutcome& t : fresh) {
+    EXPECT_TRUE(t.value == 0 || t.value == 1);
+    EXPECT_GT(t.robot_seconds, 1.0);
+    EXPECT_LE(t.robot_seconds, task().settings().time_limit_s + 20);
+    EXPECT_TRUE(t.detail.contains("near_wall"));
+    EXPECT_TRUE(t.detail.contains("ball_wall_mm"));
+    EXPECT_EQ(t.detail["near_wall"].get<bool>(), t.detail["ball_wall_mm"].get<double>() < 200);
+    if (t.detail["attempted"].get<bool>()) {
+      EXPECT_TRUE(t.detail.contains("time_to_attempt_s"));
+    }
+  }
+  // A different seed is a different world.
+  const auto other = task().make_worker()->evaluate(p, 1, Seed(8), nullptr);
+  EXPECT_NE(other[0].detail["ball_wall_mm"], fresh[0].detail["ball_wall_mm"]);
+}
+
+TEST(BallAcquisition, ASpaceWithoutTheFiveParametersIsRefused) {
+  const ParameterSpace wrong({{"x", "", 0, 1, -1, 1}});
+  EXPECT_THROW(make_task(task_node("{name: ball_acquisition, gait: gait-initial.yaml}"), wrong, kConfigs),
+               InputError);
+}
+
+}  // namespace
+}  // namespace laylearn
