@@ -4,7 +4,7 @@ foreach(pair "core;laylearn_core" "learn;laylearn_learn" "eval;laylearn_eval" "r
   list(GET pair 1 lib)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}_bench.cpp" AND TARGET ${lib})
     add_executable(${room}_bench ${room}_bench.cpp)
-    target_link_libraries(${room}_bench PRIVATE ${lib} benchmark::benchmark laylearn_warnings)
+    target_link_libraries(${room}_bench PRIVATE ${lib} laylearn_eval benchmark::benchmark laylearn_warnings)
     target_compile_definitions(${room}_bench PRIVATE LAYLEARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()

@@ -39,12 +39,14 @@ void evaluate(const EvaluateOptions& o) {
   const Policy policy = read_policy_file(policy_path, space);
   BallAcquisitionSettings s;
   if (!std::filesystem::is_regular_file(o.gait)) {
-    throw InputError("", "--gait", "an existing gait file", "'" + o.gait + "', which does not exist");
+    throw InputError("", "--gait", "an existing gait file",
+                     "'" + o.gait + "', which does not exist");
   }
   s.gait_file = o.gait;
   s.gait = read_gait_file(o.gait);
   s.mode = o.mode == "reset" ? AcquisitionMode::reset : AcquisitionMode::continuous;
-  s.perception = load_perception_config((std::filesystem::path(configs_dir()) / "perception.yaml").string());
+  s.perception =
+      load_perception_config((std::filesystem::path(configs_dir()) / "perception.yaml").string());
   BallAcquisition task(space, s);
   task.set_tracing(o.trace.has_value());
   std::filesystem::path trace_tmp;
@@ -52,7 +54,8 @@ void evaluate(const EvaluateOptions& o) {
   if (o.trace) {
     trace_tmp = std::filesystem::path(*o.trace).concat(".tmp");
     trace_out.open(trace_tmp, std::ios::binary | std::ios::trunc);
-    if (!trace_out) throw InputError("", "--trace", "a file that can be written", "'" + *o.trace + "'");
+    if (!trace_out)
+      throw InputError("", "--trace", "a file that can be written", "'" + *o.trace + "'");
   }
 
   // Evaluations of 12 trials, seeded by their index, so the result is the same for any --robots.
@@ -101,14 +104,16 @@ void evaluate(const EvaluateOptions& o) {
     std::cout << successes << " captures in " << o.trials << " trials: " << fmt_num(100 * rate)
               << "% (95% CI " << fmt_num(100 * lo) << "-" << fmt_num(100 * hi) << "%); near a wall "
               << near_ok << "/" << near << ", open field " << successes - near_ok << "/"
-              << o.trials - near << "; " << fmt_num(robot_seconds) << " s of robot time" << std::endl;
+              << o.trials - near << "; " << fmt_num(robot_seconds) << " s of robot time"
+              << std::endl;
   }
 }
 
 }  // namespace
 
 void add_acquisition_commands(CLI::App& app) {
-  auto* family = app.add_subcommand("acquisition", "Ball acquisition (layer 2, docs/acquisition.md)");
+  auto* family =
+      app.add_subcommand("acquisition", "Ball acquisition (layer 2, docs/acquisition.md)");
   family->require_subcommand(1);
   auto* cmd = family->add_subcommand(
       "evaluate", "Run a ball-acquisition policy's trials on a gait and report its success rate");
@@ -120,9 +125,12 @@ void add_acquisition_commands(CLI::App& app) {
   cmd->add_option("--trials", o->trials, "Number of trials (run as evaluations of 12)")
       ->required()
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--seed", o->seed, "Seed (evaluation j uses Seed(K).child(\"evaluate\").child(j))");
-  cmd->add_option("--robots", o->robots, "Robots evaluating in parallel")->check(CLI::Range(1, 1024));
-  cmd->add_option("--mode", o->mode, "continuous (trials follow on) or reset (placed anew each trial)")
+  cmd->add_option("--seed", o->seed,
+                  "Seed (evaluation j uses Seed(K).child(\"evaluate\").child(j))");
+  cmd->add_option("--robots", o->robots, "Robots evaluating in parallel")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--mode", o->mode,
+                  "continuous (trials follow on) or reset (placed anew each trial)")
       ->check(CLI::IsMember({"continuous", "reset"}));
   cmd->add_option("--trace", o->trace, "Write a JSONL trace, one line per camera frame");
   cmd->add_flag("--json", o->json, "Print the result as JSON");

@@ -2,7 +2,7 @@
 // lower the front of the body and bring the chin down over the ball, commanding the head all the
 // way to chin-on-chest; after a settle time, read the head-tilt joint's position sensor. A ball
 // under the chin stops the soft, force-limited tilt servo short of its target (it stalls near
-// -64 deg); with nothing there it reaches the commanded -75 deg (docs/acquisition.md).
+// -53 to -67 deg); with nothing there it reaches the commanded -75 deg (docs/acquisition.md).
 #pragma once
 
 #include "robot/gait_params.hpp"
@@ -49,7 +49,9 @@ class CaptureMotion {
   bool done() const { return done_; }
   // The legs are in the crouch and the head is on its way down or stalled: the sensor is read
   // when this phase ends.
-  bool sensing() const { return t_ >= settings_.walk_on_s + settings_.lower_s; }
+  bool sensing() const {
+    return t_ >= (walk_ != nullptr ? settings_.walk_on_s : 0.0) + settings_.lower_s;
+  }
   bool captured() const { return captured_; }
   double sensed_tilt_deg() const { return sensed_tilt_deg_; }
   const CaptureSettings& settings() const { return settings_; }

@@ -13,12 +13,12 @@ namespace laylearn {
 class Robot;
 
 struct KickSettings {
-  double tilt_deg = -60;    // chin a little off the chest during the sweep, below the ball's top
+  double tilt_deg = -60;  // chin a little off the chest during the sweep, below the ball's top
   double nod_deg = 15;
-  double pan_deg = 88;      // the pan limit, toward the kick side
-  double lift_s = 0.05;     // the chin eases off the ball before the sweep
-  double sweep_s = 0.35;    // the pan's swing to the side and its hold
-  double recover_s = 0.4;   // the head comes back to look ahead and down
+  double pan_deg = 88;     // the pan limit, toward the kick side
+  double lift_s = 0.05;    // the chin eases off the ball before the sweep
+  double sweep_s = 0.35;   // the pan's swing to the side and its hold
+  double recover_s = 0.4;  // the head comes back to look ahead and down
   double recover_tilt_deg = -30;
 };
 

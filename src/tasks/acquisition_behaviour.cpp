@@ -8,14 +8,22 @@ namespace laylearn {
 
 const char* state_name(AcquisitionState s) {
   switch (s) {
-    case AcquisitionState::search: return "search";
-    case AcquisitionState::turn_in_place: return "turn_in_place";
-    case AcquisitionState::walk_fast: return "walk_fast";
-    case AcquisitionState::walk_slow: return "walk_slow";
-    case AcquisitionState::capture: return "capture";
-    case AcquisitionState::sense: return "sense";
-    case AcquisitionState::kick: return "kick";
-    case AcquisitionState::turn_180: return "turn_180";
+    case AcquisitionState::search:
+      return "search";
+    case AcquisitionState::turn_in_place:
+      return "turn_in_place";
+    case AcquisitionState::walk_fast:
+      return "walk_fast";
+    case AcquisitionState::walk_slow:
+      return "walk_slow";
+    case AcquisitionState::capture:
+      return "capture";
+    case AcquisitionState::sense:
+      return "sense";
+    case AcquisitionState::kick:
+      return "kick";
+    case AcquisitionState::turn_180:
+      return "turn_180";
   }
   return "?";
 }
@@ -59,7 +67,8 @@ void AcquisitionBehaviour::restart_senses() {
 BallPolar AcquisitionBehaviour::true_ball() const { return percept_.true_ball(robot_.data()); }
 
 HeadAngles AcquisitionBehaviour::measured_head() const {
-  return {robot_.joint_position_deg(JointId::neck_tilt), robot_.joint_position_deg(JointId::neck_pan),
+  return {robot_.joint_position_deg(JointId::neck_tilt),
+          robot_.joint_position_deg(JointId::neck_pan),
           robot_.joint_position_deg(JointId::head_nod)};
 }
 
@@ -67,7 +76,8 @@ void AcquisitionBehaviour::approach(BehaviourFrame& out, bool new_frame) {
   const BallPercept& p = percept_.last();
   if (new_frame) {
     const BallPerceptF2 f2{p.valid, p.ball.angle_deg, p.ball.distance_mm};
-    if (p.valid && std::abs(p.ball.angle_deg) > 1.0) last_seen_sign_ = p.ball.angle_deg > 0 ? 1 : -1;
+    if (p.valid && std::abs(p.ball.angle_deg) > 1.0)
+      last_seen_sign_ = p.ball.angle_deg > 0 ? 1 : -1;
     const ApproachAction a = decider_.step(f2);
     if (decider_.slowed() && !slowed_reported_) {
       slowed_reported_ = true;
@@ -98,8 +108,9 @@ void AcquisitionBehaviour::approach(BehaviourFrame& out, bool new_frame) {
     search_.step(robot_, engine_, head_, p, measured_head());
   } else {
     const HeadAngles h = head_.update(p, measured_head(), RobotModel::kFrameSeconds);
-    robot_.set_targets_deg(
-        {{JointId::neck_tilt, h.tilt_deg}, {JointId::neck_pan, h.pan_deg}, {JointId::head_nod, h.nod_deg}});
+    robot_.set_targets_deg({{JointId::neck_tilt, h.tilt_deg},
+                            {JointId::neck_pan, h.pan_deg},
+                            {JointId::head_nod, h.nod_deg}});
     engine_.command(command_);
   }
   engine_.step(robot_);
@@ -113,7 +124,8 @@ void AcquisitionBehaviour::start_turn(BehaviourFrame& out) {
                           {JointId::neck_pan, 0.0},
                           {JointId::head_nod, 0.0}});
   const Side side = field_centre_side(localisation_.estimate(robot_.data()));
-  turn_ = TurnMotion(gait_, settings_.turn_180_deg, side == Side::left ? 1.0 : -1.0, settings_.turn);
+  turn_ =
+      TurnMotion(gait_, settings_.turn_180_deg, side == Side::left ? 1.0 : -1.0, settings_.turn);
   turn_.start(robot_);
   out.events.push_back("turn");
   state_ = AcquisitionState::turn_180;
@@ -130,7 +142,9 @@ BehaviourFrame AcquisitionBehaviour::step() {
     case AcquisitionState::search:
     case AcquisitionState::turn_in_place:
     case AcquisitionState::walk_fast:
-    case AcquisitionState::walk_slow: approach(out, new_frame); break;
+    case AcquisitionState::walk_slow:
+      approach(out, new_frame);
+      break;
     case AcquisitionState::capture:
     case AcquisitionState::sense:
       if (capture_.step(robot_)) {

@@ -25,14 +25,23 @@ namespace laylearn {
 
 class Robot;
 
-enum class AcquisitionState { search, turn_in_place, walk_fast, walk_slow, capture, sense, kick, turn_180 };
+enum class AcquisitionState {
+  search,
+  turn_in_place,
+  walk_fast,
+  walk_slow,
+  capture,
+  sense,
+  kick,
+  turn_180
+};
 const char* state_name(AcquisitionState s);
 
 // The trace's event names: "slowdown", "capture_attempt", "success", "failure", "kick", "turn".
 struct BehaviourFrame {
-  bool camera_frame = false;     // a camera frame was processed this control frame
+  bool camera_frame = false;  // a camera frame was processed this control frame
   std::vector<const char*> events;
-  bool trial_over = false;       // the 180-degree turn has finished
+  bool trial_over = false;  // the 180-degree turn has finished
 };
 
 struct BehaviourSettings {

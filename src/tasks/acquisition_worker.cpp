@@ -24,7 +24,8 @@ nlohmann::ordered_json trace_line(double t, int trial, const Robot& robot,
   j["trial"] = trial;
   j["robot"] = {{"x_mm", r1(p.x_mm)}, {"y_mm", r1(p.y_mm)}, {"heading_deg", r1(p.heading_deg)}};
   j["ball"] = {{"x_mm", r1(ball.x_mm)}, {"y_mm", r1(ball.y_mm)}};
-  j["head"] = {{"tilt_deg", r1(h.tilt_deg)}, {"pan_deg", r1(h.pan_deg)}, {"nod_deg", r1(h.nod_deg)}};
+  j["head"] = {
+      {"tilt_deg", r1(h.tilt_deg)}, {"pan_deg", r1(h.pan_deg)}, {"nod_deg", r1(h.nod_deg)}};
   j["percept"] = {{"seen", s.seen},
                   {"angle_deg", r1(s.valid ? s.ball.angle_deg : 0)},
                   {"distance_mm", r1(s.valid ? s.ball.distance_mm : 0)}};
@@ -37,7 +38,9 @@ nlohmann::ordered_json trace_line(double t, int trial, const Robot& robot,
 }  // namespace
 
 AcquisitionWorker::AcquisitionWorker(const BallAcquisition& task)
-    : task_(task), robot_(task.model()), stance_(WalkEngine(task.settings().gait).stance(default_stance())) {}
+    : task_(task),
+      robot_(task.model()),
+      stance_(WalkEngine(task.settings().gait).stance(default_stance())) {}
 
 void AcquisitionWorker::place_at_random(Rng& rng) {
   const BallAcquisitionSettings& s = task_.settings();
@@ -46,13 +49,15 @@ void AcquisitionWorker::place_at_random(Rng& rng) {
   do {
     rx = rng.uniform(-hx, hx);
     ry = rng.uniform(-hy, hy);
-  } while (!inside_field(rx, ry) || distance_to_nearest_wall_mm(rx, ry) < s.robot_wall_clearance_mm);
+  } while (!inside_field(rx, ry) ||
+           distance_to_nearest_wall_mm(rx, ry) < s.robot_wall_clearance_mm);
   const double heading = rng.uniform(-180, 180);
   double bx = 0, by = 0;
   do {
     bx = rng.uniform(-hx, hx);
     by = rng.uniform(-hy, hy);
-  } while (!inside_field(bx, by) || distance_to_nearest_wall_mm(bx, by) < s.ball_wall_clearance_mm ||
+  } while (!inside_field(bx, by) ||
+           distance_to_nearest_wall_mm(bx, by) < s.ball_wall_clearance_mm ||
            std::hypot(bx - rx, by - ry) < s.min_separation_mm);
   robot_.reset(rx, ry, heading, stance_, bx, by);
 }
@@ -70,8 +75,8 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
   Rng first_placement(seed.child(0).child("placement"));
   place_at_random(first_placement);
   Rng perception_stream(seed.child(0)), localisation_stream(seed.child(0));  // re-seeded per trial
-  AcquisitionBehaviour behaviour(robot_, s.gait, params, s.perception, s.behaviour, perception_stream,
-                                 localisation_stream);
+  AcquisitionBehaviour behaviour(robot_, s.gait, params, s.perception, s.behaviour,
+                                 perception_stream, localisation_stream);
   double t = 0;  // robot time since the evaluation started
   for (int k = 0; k < trials; ++k) {
     const Seed trial_seed = seed.child(static_cast<std::uint64_t>(k));
@@ -117,7 +122,8 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
         over = true;
       }
     }
-    if (!pending.empty() && task_.tracing()) trace += trace_line(t, k, robot_, behaviour, pending).dump() + "\n";
+    if (!pending.empty() && task_.tracing())
+      trace += trace_line(t, k, robot_, behaviour, pending).dump() + "\n";
 
     TrialOutcome o;
     o.value = behaviour.captured() ? 1.0 : 0.0;

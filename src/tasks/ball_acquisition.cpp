@@ -65,7 +65,7 @@ std::unique_ptr<Worker> BallAcquisition::make_worker() const {
 }
 
 BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
-                                                      const std::filesystem::path& config_dir) {
+                                                       const std::filesystem::path& config_dir) {
   node.check_keys({"name", "gait", "mode", "time_limit_s", "near_wall_mm", "perception"});
   BallAcquisitionSettings s;
   const ConfigNode gait = node.at("gait");
@@ -87,9 +87,11 @@ BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
     }
   }
   s.time_limit_s = node.get_double("time_limit_s", s.time_limit_s);
-  if (!(s.time_limit_s > 0 && s.time_limit_s <= 3600)) node.at("time_limit_s").fail("a time in (0, 3600] s");
+  if (!(s.time_limit_s > 0 && s.time_limit_s <= 3600))
+    node.at("time_limit_s").fail("a time in (0, 3600] s");
   s.near_wall_mm = node.get_double("near_wall_mm", s.near_wall_mm);
-  if (!(s.near_wall_mm >= 0 && s.near_wall_mm <= 1500)) node.at("near_wall_mm").fail("a distance in [0, 1500] mm");
+  if (!(s.near_wall_mm >= 0 && s.near_wall_mm <= 1500))
+    node.at("near_wall_mm").fail("a distance in [0, 1500] mm");
   if (auto p = node.get("perception")) {
     const std::filesystem::path pp = resolve(config_dir, p->as_string());
     if (!std::filesystem::is_regular_file(pp)) {

@@ -87,7 +87,7 @@ class BallAcquisition final : public Task {
 // time_limit_s, near_wall_mm, perception (a perception config file, relative to config_dir).
 // Unknown keys, bad values, a missing or bad gait or perception file are InputErrors.
 BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
-                                                      const std::filesystem::path& config_dir);
+                                                       const std::filesystem::path& config_dir);
 std::unique_ptr<Task> make_ball_acquisition(const ConfigNode& node, const ParameterSpace& space,
                                             const std::filesystem::path& config_dir);
 

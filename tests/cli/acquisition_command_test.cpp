@@ -13,18 +13,22 @@ using testing::run_program;
 
 class AcquisitionCommand : public testing::TempDirTest {
  protected:
-  std::string gait() const { return std::string(LAYLEARN_SOURCE_DIR) + "/configs/gait-initial.yaml"; }
+  std::string gait() const {
+    return std::string(LAYLEARN_SOURCE_DIR) + "/configs/gait-initial.yaml";
+  }
   std::string log(const char* name) const { return (dir_ / name).string(); }
 };
 
 TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
   // 14 trials: an evaluation of 12 and one of 2.
-  const auto one = run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed",
-                                "3", "--robots", "1", "--json", "--trace", (dir_ / "t1.jsonl").string()},
-                               log("one"));
-  const auto two = run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed",
-                                "3", "--robots", "2", "--json", "--trace", (dir_ / "t2.jsonl").string()},
-                               log("two"));
+  const auto one =
+      run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed", "3",
+                   "--robots", "1", "--json", "--trace", (dir_ / "t1.jsonl").string()},
+                  log("one"));
+  const auto two =
+      run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed", "3",
+                   "--robots", "2", "--json", "--trace", (dir_ / "t2.jsonl").string()},
+                  log("two"));
   ASSERT_EQ(one.status, 0) << one.err;
   ASSERT_EQ(two.status, 0) << two.err;
   EXPECT_EQ(one.out, two.out);
@@ -54,17 +58,23 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
 }
 
 TEST_F(AcquisitionCommand, BadInputExitsWithStatusTwo) {
-  const auto no_gait = run_program({"acquisition", "evaluate", "--gait", (dir_ / "none.yaml").string(),
-                                    "--trials", "1", "--json"},
+  const auto no_gait = run_program({"acquisition", "evaluate", "--gait",
+                                    (dir_ / "none.yaml").string(), "--trials", "1", "--json"},
                                    log("a"));
   EXPECT_EQ(no_gait.status, 2);
   EXPECT_NE(no_gait.err.find("none.yaml"), std::string::npos) << no_gait.err;
-  const auto unknown = write("p1.yaml", "policy: {slowdown_dist: 200, slowdown_factor: 0.8, capture_angle: 15, "
-                                        "capture_dist: 110, turn_cutoff: 90, speed: 3}\n");
-  const auto missing = write("p2.yaml", "policy: {slowdown_dist: 200, slowdown_factor: 0.8, capture_angle: 15, "
-                                        "capture_dist: 110}\n");
-  const auto outside = write("p3.yaml", "policy: {slowdown_dist: 200, slowdown_factor: 1.5, capture_angle: 15, "
-                                        "capture_dist: 110, turn_cutoff: 90}\n");
+  const auto unknown =
+      write("p1.yaml",
+            "policy: {slowdown_dist: 200, slowdown_factor: 0.8, capture_angle: 15, "
+            "capture_dist: 110, turn_cutoff: 90, speed: 3}\n");
+  const auto missing =
+      write("p2.yaml",
+            "policy: {slowdown_dist: 200, slowdown_factor: 0.8, capture_angle: 15, "
+            "capture_dist: 110}\n");
+  const auto outside =
+      write("p3.yaml",
+            "policy: {slowdown_dist: 200, slowdown_factor: 1.5, capture_angle: 15, "
+            "capture_dist: 110, turn_cutoff: 90}\n");
   for (const auto& p : {unknown, missing, outside}) {
     const auto r = run_program({"acquisition", "evaluate", "--policy", p.string(), "--gait", gait(),
                                 "--trials", "1", "--json"},
@@ -81,17 +91,18 @@ learner: {name: policy_gradient}
 trials_per_policy: 1
 budget: {iterations: 1}
 )");
-  const auto r = run_program({"learn", cfg.string(), "--out", (dir_ / "run").string(), "--gait", gait()},
-                             log("c"));
+  const auto r = run_program(
+      {"learn", cfg.string(), "--out", (dir_ / "run").string(), "--gait", gait()}, log("c"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("gait"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "run"));
 }
 
 TEST_F(AcquisitionCommand, LearnGaitMustNameAnExistingFile) {
-  const auto r = run_program({"learn", std::string(LAYLEARN_SOURCE_DIR) + "/configs/acquisition.yaml", "--out",
-                              (dir_ / "run").string(), "--gait", (dir_ / "missing-gait.yaml").string()},
-                             log("d"));
+  const auto r =
+      run_program({"learn", std::string(LAYLEARN_SOURCE_DIR) + "/configs/acquisition.yaml", "--out",
+                   (dir_ / "run").string(), "--gait", (dir_ / "missing-gait.yaml").string()},
+                  log("d"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("missing-gait.yaml"), std::string::npos) << r.err;
 }

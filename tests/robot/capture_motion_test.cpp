@@ -30,7 +30,8 @@ const GaitParams& gait() {
 
 Vec3mm ball_in_body(const Robot& r) {
   const mjData* d = r.data();
-  return world_to_body_mm(d, r.robot_model().torso_body(), d->xpos + 3 * r.robot_model().ball_body());
+  return world_to_body_mm(d, r.robot_model().torso_body(),
+                          d->xpos + 3 * r.robot_model().ball_body());
 }
 
 // The ball's world position `ahead_mm` in front of the neck base (body x = 67.5) and `left_mm`
@@ -38,7 +39,8 @@ Vec3mm ball_in_body(const Robot& r) {
 std::pair<double, double> ahead_of(double x, double y, double heading_deg, double ahead_mm,
                                    double left_mm) {
   const double h = heading_deg * M_PI / 180, bx = 67.5 + ahead_mm;
-  return {x + bx * std::cos(h) - left_mm * std::sin(h), y + bx * std::sin(h) + left_mm * std::cos(h)};
+  return {x + bx * std::cos(h) - left_mm * std::sin(h),
+          y + bx * std::sin(h) + left_mm * std::cos(h)};
 }
 
 struct Capture {
@@ -64,7 +66,8 @@ Capture standing_capture(double x, double y, double heading, double ahead_mm, do
 TEST(CaptureMotion, ABallInFrontOfTheChestIsTrappedAndSensed) {
   // Touching the chest (75 mm ahead of the neck base: the chest's face is at 100 - 67.5 + 42)
   // and 15 mm clear of it, straight ahead and 20 mm to the side, in three poses on the field.
-  for (const auto& [x, y, h] : {std::tuple{0.0, 0.0, 0.0}, {-900.0, 400.0, 135.0}, {700.0, -500.0, -60.0}}) {
+  for (const auto& [x, y, h] :
+       {std::tuple{0.0, 0.0, 0.0}, {-900.0, 400.0, 135.0}, {700.0, -500.0, -60.0}}) {
     for (double ahead : {75.0, 90.0}) {
       for (double left : {0.0, 20.0}) {
         const Capture c = standing_capture(x, y, h, ahead, left);

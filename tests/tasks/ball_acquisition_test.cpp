@@ -37,12 +37,13 @@ TEST(BallAcquisitionSettings, ReadFromTheTaskNode) {
 }
 
 TEST(BallAcquisitionSettings, BadSettingsAreRefused) {
-  for (const char* bad : {"{name: ball_acquisition}",                                   // no gait
-                          "{name: ball_acquisition, gait: no-such-gait.yaml}",         // missing file
-                          "{name: ball_acquisition, gait: gait-initial.yaml, mode: sometimes}",
-                          "{name: ball_acquisition, gait: gait-initial.yaml, time_limit_s: 0}",
-                          "{name: ball_acquisition, gait: gait-initial.yaml, near_wall: 200}",
-                          "{name: ball_acquisition, gait: gait-initial.yaml, perception: nope.yaml}"}) {
+  for (const char* bad :
+       {"{name: ball_acquisition}",                           // no gait
+        "{name: ball_acquisition, gait: no-such-gait.yaml}",  // missing file
+        "{name: ball_acquisition, gait: gait-initial.yaml, mode: sometimes}",
+        "{name: ball_acquisition, gait: gait-initial.yaml, time_limit_s: 0}",
+        "{name: ball_acquisition, gait: gait-initial.yaml, near_wall: 200}",
+        "{name: ball_acquisition, gait: gait-initial.yaml, perception: nope.yaml}"}) {
     EXPECT_THROW(read_ball_acquisition_settings(task_node(bad), kConfigs), InputError) << bad;
   }
 }
@@ -85,8 +86,9 @@ TEST(BallAcquisition, AnEvaluationIsTheSameOnAFreshAndOnAReusedRobot) {
 
 TEST(BallAcquisition, ASpaceWithoutTheFiveParametersIsRefused) {
   const ParameterSpace wrong({{"x", "", 0, 1, -1, 1}});
-  EXPECT_THROW(make_task(task_node("{name: ball_acquisition, gait: gait-initial.yaml}"), wrong, kConfigs),
-               InputError);
+  EXPECT_THROW(
+      make_task(task_node("{name: ball_acquisition, gait: gait-initial.yaml}"), wrong, kConfigs),
+      InputError);
 }
 
 }  // namespace
