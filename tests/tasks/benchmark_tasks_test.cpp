@@ -98,10 +98,11 @@ TEST(Bernoulli, SuccessProbabilityIsASmoothBumpAtTheOptimum) {
 }
 
 TEST(TaskRegistry, RefusesBadSettingsNamingKeyAndValue) {
-  EXPECT_EQ(task_names(), (std::vector<std::string>{"noisy_quadratic", "bernoulli"}));
+  EXPECT_EQ(task_names(),
+            (std::vector<std::string>{"noisy_quadratic", "bernoulli", "ball_acquisition"}));
   EXPECT_EQ(error_of("{name: rosenbrock}"),
-            "t.yaml:1: key 'name': expected one of the tasks {noisy_quadratic, bernoulli}, found "
-            "'rosenbrock'");
+            "t.yaml:1: key 'name': expected one of the tasks {noisy_quadratic, bernoulli, "
+            "ball_acquisition}, found 'rosenbrock'");
   EXPECT_EQ(error_of("{name: noisy_quadratic, optimum: {x: 0, y: 0}, noise: 1}"),
             "t.yaml:1: key 'noise': expected one of the keys {name, optimum, scale, noise_sd, "
             "seconds_per_trial, "
