@@ -197,8 +197,8 @@ TEST_F(LearnCommand, RefusesBadInputWithStatusTwoAMessageAndNoOutputDirectory) {
        {"c.yaml:3: key 'robots': expected a whole number from 1 to 1024, found '0'"}},
       {"unknown task",
        replace("name: noisy_quadratic", "name: rosenbrock"),
-       {"c.yaml:3: key 'task.name': expected one of the tasks {noisy_quadratic, bernoulli}, found "
-        "'rosenbrock'"}},
+       {"c.yaml:3: key 'task.name': expected one of the tasks {noisy_quadratic, bernoulli, "
+        "ball_acquisition}, found 'rosenbrock'"}},
   };
   for (const auto& c : cases) {
     const auto cfg = dir_ / "c.yaml";
