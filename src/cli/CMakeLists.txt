@@ -1,6 +1,7 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.hpp @ONLY)
 add_executable(laylearn
   main.cpp
+  acquisition_command.cpp
   compare_command.cpp
   gait_command.cpp
   learn_command.cpp

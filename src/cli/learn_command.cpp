@@ -1,10 +1,11 @@
-// laylearn learn CONFIG --out DIR [--seed S] [--robots R] [--resume] [--backend B ...]
+// laylearn learn CONFIG --out DIR [--seed S] [--robots R] [--gait FILE] [--resume] [--backend B ...]
 #include <iomanip>
 #include <iostream>
 #include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "core/errors.hpp"
 #include "core/format.hpp"
 #include "eval/mpi_session.hpp"
 #include "eval/robot_server.hpp"
@@ -22,6 +23,7 @@ void add_learn_command(CLI::App& app) {
     std::string config, out;
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
+    std::optional<std::string> gait;
     bool resume = false;
     std::optional<std::string> backend, robot_command;
     std::optional<double> robot_time_limit_s;
@@ -34,6 +36,9 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "The run seed (overrides the config's `seed`)");
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
       ->check(CLI::Range(1, 1024));
+  cmd->add_option("--gait", opt->gait,
+                  "The gait file the task walks on (overrides the task's `gait`; for tasks that "
+                  "have one, such as ball_acquisition)");
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted run in --out");
   cmd->add_option("--backend", opt->backend,
                   "How trials reach robots: threads, command or mpi (overrides `backend`; "
@@ -55,7 +60,8 @@ void add_learn_command(CLI::App& app) {
                          .backend = opt->backend,
                          .robot_command = opt->robot_command,
                          .robot_time_limit_s = opt->robot_time_limit_s,
-                         .robot_tries = opt->robot_tries};
+                         .robot_tries = opt->robot_tries,
+                         .gait = opt->gait};
     // Under mpirun every rank runs this command: rank 0 learns, the others are robots.
     std::unique_ptr<MpiSession> mpi;
     // Started without mpirun, `--backend mpi` is refused as bad input (make_evaluator).

@@ -110,6 +110,16 @@ void append_timing(JsonlLog& log, const ojson& j) { log.append(j.dump()); }
 
 LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
   LearnConfig config = read_learn_config(req.config);
+  if (req.gait) {
+    // The task's gait entry is replaced by the file given, as an absolute path (a relative
+    // --gait is relative to where the command runs, not to the config's folder).
+    if (!config.task.has("gait")) {
+      throw InputError(config.file.string(), "task.gait", "a task with a gait setting for --gait",
+                       "a '" + config.task.get_string("name", "?") + "' task without one");
+    }
+    YAML::Node task = config.task.yaml();
+    task["gait"] = std::filesystem::absolute(*req.gait).lexically_normal().string();
+  }
   if (req.seed) config.seed = *req.seed;
   if (req.robots) {
     if (*req.robots < 1)

@@ -22,6 +22,7 @@ struct LearnRequest {
   std::optional<std::string> robot_command;  // command backend: overrides `backend.command`
   std::optional<double> robot_time_limit_s;  // command backend: `evaluation_time_limit_s`
   std::optional<int> robot_tries;            // command backend: `tries`
+  std::optional<std::filesystem::path> gait;  // replaces the task's `gait` setting
 };
 
 struct LearnSummary {

@@ -1,5 +1,8 @@
 add_library(laylearn_tasks
+  acquisition_behaviour.cpp
   acquisition_policy.cpp
+  acquisition_worker.cpp
+  ball_acquisition.cpp
   benchmark_tasks.cpp
   gait_traversal.cpp
   shifted_quadratic.cpp

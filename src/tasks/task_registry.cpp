@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/format.hpp"
+#include "tasks/ball_acquisition.hpp"
 #include "tasks/benchmark_tasks.hpp"
 #include "tasks/gait_traversal.hpp"
 #include "tasks/shifted_quadratic.hpp"
@@ -29,6 +30,7 @@ const std::vector<Entry>& table() {
        &make_shifted_quadratic,
        {{"lower", "its policy's values shift this task's optimum (docs/benchmark-tasks.md)"}}},
       {"gait_traversal", &make_gait_traversal, {}},
+      {"ball_acquisition", &make_ball_acquisition, {{"gait", "the gait every trial walks on (a gait file)"}}},
   };
   return t;
 }

@@ -41,10 +41,11 @@ class LearningRun : public testing::TempDirTest {
  protected:
   LearnSummary run(const std::string& config_text, const std::string& out, bool resume = false) {
     std::ostringstream progress;
-    return run_learning(
-        {write("config.yaml", config_text), dir_ / out, std::nullopt, std::nullopt, resume, {}, {},
-         {}, {}},
-        progress);
+    LearnRequest request;
+    request.config = write("config.yaml", config_text);
+    request.out = dir_ / out;
+    request.resume = resume;
+    return run_learning(request, progress);
   }
   std::string error_of(const std::string& config_text, const std::string& out,
                        bool resume = false) {
