@@ -1,14 +1,14 @@
 # Layer 2 of Fidelman & Stone (2004): ball acquisition learned by the policy gradient on a gait
 # (facts.md section 4; docs/acquisition.md).
 #   laylearn learn configs/acquisition.yaml --out runs/acquisition [--gait FILE]
-# `task.gait` names the gait walked on: the hand-tuned initial gait for now; --gait replaces it
-# (the learned gait of layer 1: runs/gait/result.yaml).
+# `task.gait` names the gait walked on: layer 1's learned gait (configs/gait-learned.yaml,
+# docs/results/gait.md); --gait FILE replaces it (e.g. configs/gait-initial.yaml).
 layer: acquisition
 seed: 1
 robots: 2
 task:
   name: ball_acquisition
-  gait: gait-initial.yaml        # relative to this folder
+  gait: gait-learned.yaml        # relative to this folder
   mode: continuous               # trials follow on from where the last ended, as on the robot
   time_limit_s: 60               # no capture attempt within this robot time: a failed trial
   near_wall_mm: 200              # a trial starting with the ball this close to a wall is "near a wall"
