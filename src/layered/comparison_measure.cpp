@@ -16,7 +16,7 @@ RunTrace read_run_trace(const std::filesystem::path& file, const ParameterSpace&
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "", "a readable iteration log", "no such file");
   RunTrace trace;
-  CurvePoint at;
+  CurveSample at;
   std::string line;
   for (std::int64_t i = 0; std::getline(in, line); ++i) {
     const std::string where = file.string() + " line " + std::to_string(i + 1);
@@ -72,7 +72,7 @@ RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, Eva
 
 nlohmann::json RunMeasure::to_json() const {
   nlohmann::json points = nlohmann::json::array();
-  for (const CurvePoint& p : curve) {
+  for (const CurveSample& p : curve) {
     points.push_back({{"iteration", p.iteration},
                       {"trials", p.trials},
                       {"robot_seconds", p.robot_seconds},

@@ -20,7 +20,7 @@ namespace laylearn {
 // and robot time spent until it was made (scores not yet measured).
 struct RunTrace {
   std::vector<Policy> recommendations;
-  std::vector<CurvePoint> points;  // aligned with recommendations
+  std::vector<CurveSample> points;  // aligned with recommendations
 };
 // Throws InputError for a log that is not a run's iterations.jsonl.
 RunTrace read_run_trace(const std::filesystem::path& iterations_file, const ParameterSpace& space);
@@ -30,7 +30,7 @@ struct RunMeasure {
   double final_score = 0;   // result.yaml's score: run_learning's final evaluation
   std::int64_t trials = 0;  // learning trials (the final evaluation not included)
   double robot_seconds = 0;
-  std::vector<CurvePoint> curve;
+  std::vector<CurveSample> curve;
 
   nlohmann::json to_json() const;
   static RunMeasure from_json(const nlohmann::json& j);  // throws nlohmann::json::exception

@@ -11,7 +11,7 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-ojson interval_json(const std::optional<Interval>& ci) {
+ojson interval_json(const std::optional<Bounds95>& ci) {
   if (!ci) return nullptr;
   return ojson::array({ci->lo, ci->hi});
 }
@@ -29,14 +29,14 @@ std::string fraction_key(double f) {
 
 // Trials and robot time until the learner's mean curve first reaches `level`, and per seed.
 ojson reach_json(const LearnerOutcome& l, double level) {
-  std::vector<std::vector<CurvePoint>> curves;
+  std::vector<std::vector<CurveSample>> curves;
   for (const RunMeasure& r : l.runs) curves.push_back(r.curve);
   const auto by_trials = mean_step_curve(curves, CurveAxis::trials);
   const auto by_seconds = mean_step_curve(curves, CurveAxis::robot_seconds);
   ojson per_seed = ojson::array();
   int reached = 0;
   for (const RunMeasure& r : l.runs) {
-    const std::optional<CurvePoint> p = first_reach(std::span<const CurvePoint>(r.curve), level);
+    const std::optional<CurveSample> p = first_reach(std::span<const CurveSample>(r.curve), level);
     per_seed.push_back(p ? ojson(p->trials) : ojson(nullptr));
     reached += p ? 1 : 0;
   }
@@ -68,7 +68,7 @@ ojson learner_json(const LearnerOutcome& l,
   for (const auto& [key, level] : levels) to_fraction[key] = reach_json(l, level);
   j["trials_to_fraction"] = to_fraction;
   j["trials_to_reference"] = reach_json(l, reference_level);
-  std::vector<std::vector<CurvePoint>> curves;
+  std::vector<std::vector<CurveSample>> curves;
   for (const RunMeasure& r : l.runs) curves.push_back(r.curve);
   ojson curve = ojson::array();
   for (const MeanCurvePoint& p : mean_step_curve(curves, CurveAxis::trials)) {
@@ -82,7 +82,7 @@ ojson learner_json(const LearnerOutcome& l,
   ojson runs = ojson::array();
   for (std::size_t s = 0; s < l.runs.size(); ++s) {
     ojson points = ojson::array();
-    for (const CurvePoint& p : l.runs[s].curve) {
+    for (const CurveSample& p : l.runs[s].curve) {
       points.push_back({{"iteration", p.iteration},
                         {"trials", p.trials},
                         {"robot_seconds", p.robot_seconds},

@@ -31,7 +31,7 @@ double t_central_probability(double t, int df) {
   return 2 / std::numbers::pi * (theta + s * sum);
 }
 
-double x_of(const CurvePoint& p, CurveAxis axis) {
+double x_of(const CurveSample& p, CurveAxis axis) {
   return axis == CurveAxis::trials ? static_cast<double>(p.trials) : p.robot_seconds;
 }
 
@@ -60,11 +60,11 @@ MeanInterval mean_ci95(std::span<const double> values) {
   for (double v : values) ss += (v - out.mean) * (v - out.mean);
   const double half =
       student_t_975(static_cast<int>(values.size()) - 1) * std::sqrt(ss / (n - 1) / n);
-  out.ci95 = Interval{out.mean - half, out.mean + half};
+  out.ci95 = Bounds95{out.mean - half, out.mean + half};
   return out;
 }
 
-std::vector<MeanCurvePoint> mean_step_curve(std::span<const std::vector<CurvePoint>> runs,
+std::vector<MeanCurvePoint> mean_step_curve(std::span<const std::vector<CurveSample>> runs,
                                             CurveAxis axis) {
   if (runs.empty()) throw std::invalid_argument("mean_step_curve: no runs");
   std::vector<double> xs;
@@ -72,7 +72,7 @@ std::vector<MeanCurvePoint> mean_step_curve(std::span<const std::vector<CurvePoi
     if (run.empty() || x_of(run.front(), axis) != 0) {
       throw std::invalid_argument("mean_step_curve: every run must start at 0");
     }
-    for (const CurvePoint& p : run) xs.push_back(x_of(p, axis));
+    for (const CurveSample& p : run) xs.push_back(x_of(p, axis));
   }
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
@@ -97,8 +97,8 @@ std::optional<double> first_reach(std::span<const MeanCurvePoint> curve, double 
   return std::nullopt;
 }
 
-std::optional<CurvePoint> first_reach(std::span<const CurvePoint> curve, double level) {
-  for (const CurvePoint& p : curve) {
+std::optional<CurveSample> first_reach(std::span<const CurveSample> curve, double level) {
+  for (const CurveSample& p : curve) {
     if (p.score >= level) return p;
   }
   return std::nullopt;

@@ -9,9 +9,10 @@
 
 namespace laylearn {
 
-struct Interval {
+// Named apart from report/statistics.hpp's Interval: one program links both.
+struct Bounds95 {
   double lo = 0, hi = 0;
-  bool operator==(const Interval&) const = default;
+  bool operator==(const Bounds95&) const = default;
 };
 
 // The 97.5% quantile of Student's t with `df` >= 1 degrees of freedom (exact for integer df).
@@ -20,13 +21,13 @@ double student_t_975(int df);
 // Mean and two-sided 95% t-interval of the mean; no interval for fewer than two values.
 struct MeanInterval {
   double mean = 0;
-  std::optional<Interval> ci95;
+  std::optional<Bounds95> ci95;
 };
 MeanInterval mean_ci95(std::span<const double> values);
 
 // One point of a run's curve: the recommendation after `iteration` iterations (0: the policy
 // before any), the learning trials and robot time spent until then, and its measured score.
-struct CurvePoint {
+struct CurveSample {
   std::int64_t iteration = 0;
   std::int64_t trials = 0;
   double robot_seconds = 0;
@@ -38,16 +39,16 @@ struct CurvePoint {
 struct MeanCurvePoint {
   double x = 0;
   double mean = 0;
-  std::optional<Interval> ci95;
+  std::optional<Bounds95> ci95;
 };
 enum class CurveAxis { trials, robot_seconds };
 // Every run must start at x = 0. Points at each x where some run changes, in increasing order.
-std::vector<MeanCurvePoint> mean_step_curve(std::span<const std::vector<CurvePoint>> runs,
+std::vector<MeanCurvePoint> mean_step_curve(std::span<const std::vector<CurveSample>> runs,
                                             CurveAxis axis);
 
 // The first x at which the curve is at or above `level`; none if it never is.
 std::optional<double> first_reach(std::span<const MeanCurvePoint> curve, double level);
 // The first point of a run's curve at or above `level`.
-std::optional<CurvePoint> first_reach(std::span<const CurvePoint> curve, double level);
+std::optional<CurveSample> first_reach(std::span<const CurveSample> curve, double level);
 
 }  // namespace laylearn

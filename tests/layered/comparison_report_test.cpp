@@ -5,7 +5,7 @@
 namespace laylearn {
 namespace {
 
-RunMeasure run(double final_score, std::vector<CurvePoint> curve) {
+RunMeasure run(double final_score, std::vector<CurveSample> curve) {
   RunMeasure m;
   m.final_score = final_score;
   m.trials = curve.back().trials;

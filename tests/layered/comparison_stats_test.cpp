@@ -37,7 +37,7 @@ TEST(MeanCi95, OneValueHasNoInterval) {
   EXPECT_FALSE(m.ci95);
 }
 
-std::vector<std::vector<CurvePoint>> two_runs() {
+std::vector<std::vector<CurveSample>> two_runs() {
   return {{{0, 0, 0, 0.2}, {1, 10, 100, 0.5}, {2, 20, 200, 0.6}},
           {{0, 0, 0, 0.4}, {1, 15, 90, 0.8}}};
 }
@@ -71,15 +71,15 @@ TEST(FirstReach, IsTheFirstPointAtOrAboveTheLevel) {
   EXPECT_EQ(first_reach(std::span<const MeanCurvePoint>(c), 0.65), 15.0);
   EXPECT_EQ(first_reach(std::span<const MeanCurvePoint>(c), 0.3), 0.0);
   EXPECT_FALSE(first_reach(std::span<const MeanCurvePoint>(c), 0.71));
-  const auto p = first_reach(std::span<const CurvePoint>(runs[0]), 0.55);
+  const auto p = first_reach(std::span<const CurveSample>(runs[0]), 0.55);
   ASSERT_TRUE(p);
   EXPECT_EQ(p->trials, 20);
   EXPECT_EQ(p->iteration, 2);
-  EXPECT_FALSE(first_reach(std::span<const CurvePoint>(runs[1]), 0.81));
+  EXPECT_FALSE(first_reach(std::span<const CurveSample>(runs[1]), 0.81));
 }
 
 TEST(MeanStepCurve, RefusesARunNotStartingAtZero) {
-  const std::vector<std::vector<CurvePoint>> runs = {{{1, 5, 5, 0.1}}};
+  const std::vector<std::vector<CurveSample>> runs = {{{1, 5, 5, 0.1}}};
   EXPECT_THROW(mean_step_curve(runs, CurveAxis::trials), std::invalid_argument);
 }
 
