@@ -1,5 +1,6 @@
 // laylearn acquisition evaluate [--policy FILE] --gait FILE --trials N [--seed K] [--robots R]
-//                               [--mode continuous|reset] [--trace FILE] [--json]
+//                               [--mode continuous|reset] [--trace FILE] [--trials-out FILE]
+//                               [--json]
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
@@ -25,7 +27,7 @@ namespace {
 constexpr int kTrialsPerEvaluation = 12;  // as in learning (Fig. 4, n = 12)
 
 struct EvaluateOptions {
-  std::optional<std::string> policy, trace;
+  std::optional<std::string> policy, trace, trials_out;
   std::string gait, mode = "continuous";
   int trials = 0, robots = 1;
   std::uint64_t seed = 1;
@@ -71,9 +73,21 @@ void evaluate(const EvaluateOptions& o) {
 
   long successes = 0, near = 0, near_ok = 0;
   double robot_seconds = 0;
-  for (const EvalResult& r : results) {
+  std::string trial_lines;
+  for (std::size_t e = 0; e < results.size(); ++e) {
+    const EvalResult& r = results[e];
     robot_seconds += r.robot_seconds;
-    for (const TrialOutcome& t : r.trials) {
+    for (std::size_t k = 0; k < r.trials.size(); ++k) {
+      const TrialOutcome& t = r.trials[k];
+      if (o.trials_out) {
+        nlohmann::ordered_json line;
+        line["evaluation"] = e;
+        line["trial"] = k;
+        line["success"] = t.value > 0.5;
+        line["robot_seconds"] = t.robot_seconds;
+        for (auto it = t.detail.begin(); it != t.detail.end(); ++it) line[it.key()] = it.value();
+        trial_lines += line.dump() + "\n";
+      }
       const bool ok = t.value > 0.5;
       successes += ok;
       if (t.detail.value("near_wall", false)) {
@@ -88,6 +102,7 @@ void evaluate(const EvaluateOptions& o) {
     if (!trace_out) throw std::runtime_error("could not write " + trace_tmp.string());
     std::filesystem::rename(trace_tmp, *o.trace);
   }
+  if (o.trials_out) write_file_atomically(*o.trials_out, trial_lines);
   const auto [lo, hi] = wilson_interval(successes, o.trials);
   const double rate = static_cast<double>(successes) / o.trials;
   if (o.json) {
@@ -133,6 +148,8 @@ void add_acquisition_commands(CLI::App& app) {
                   "continuous (trials follow on) or reset (placed anew each trial)")
       ->check(CLI::IsMember({"continuous", "reset"}));
   cmd->add_option("--trace", o->trace, "Write a JSONL trace, one line per camera frame");
+  cmd->add_option("--trials-out", o->trials_out,
+                  "Write one JSON line per trial: its outcome and what the robot measured");
   cmd->add_flag("--json", o->json, "Print the result as JSON");
   cmd->callback([o] { evaluate(*o); });
 }
