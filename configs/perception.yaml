@@ -9,6 +9,7 @@ camera:                      # facts.md section 6
   fov_vertical_deg: 45.2
   width_px: 208              # working resolution: focal length 191.9 px
   height_px: 160
+  latency_ms: 65             # exposure -> joints: 1 frame of processing + the 4 x 8 ms command buffer
 
 ball:
   # Distance comes from the ball's apparent diameter d (px): D = r / sin(atan(d / 2f)).

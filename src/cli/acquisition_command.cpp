@@ -1,5 +1,6 @@
 // laylearn acquisition evaluate [--policy FILE] --gait FILE --trials N [--seed K] [--robots R]
 //                               [--mode continuous|reset] [--trace FILE] [--trials-out FILE]
+//                               [--perception FILE]
 //                               [--json]
 #include <nlohmann/json.hpp>
 
@@ -27,7 +28,7 @@ namespace {
 constexpr int kTrialsPerEvaluation = 12;  // as in learning (Fig. 4, n = 12)
 
 struct EvaluateOptions {
-  std::optional<std::string> policy, trace, trials_out;
+  std::optional<std::string> policy, trace, trials_out, perception;
   std::string gait, mode = "continuous";
   int trials = 0, robots = 1;
   std::uint64_t seed = 1;
@@ -47,8 +48,14 @@ void evaluate(const EvaluateOptions& o) {
   s.gait_file = o.gait;
   s.gait = read_gait_file(o.gait);
   s.mode = o.mode == "reset" ? AcquisitionMode::reset : AcquisitionMode::continuous;
-  s.perception =
-      load_perception_config((std::filesystem::path(configs_dir()) / "perception.yaml").string());
+  const std::string perception_path =
+      o.perception ? *o.perception
+                   : (std::filesystem::path(configs_dir()) / "perception.yaml").string();
+  if (!std::filesystem::is_regular_file(perception_path)) {
+    throw InputError("", "--perception", "an existing perception file",
+                     "'" + perception_path + "', which does not exist");
+  }
+  s.perception = load_perception_config(perception_path);
   BallAcquisition task(space, s);
   task.set_tracing(o.trace.has_value());
   std::filesystem::path trace_tmp;
@@ -148,6 +155,8 @@ void add_acquisition_commands(CLI::App& app) {
                   "continuous (trials follow on) or reset (placed anew each trial)")
       ->check(CLI::IsMember({"continuous", "reset"}));
   cmd->add_option("--trace", o->trace, "Write a JSONL trace, one line per camera frame");
+  cmd->add_option("--perception", o->perception,
+                  "The senses' settings (default: configs/perception.yaml)");
   cmd->add_option("--trials-out", o->trials_out,
                   "Write one JSON line per trial: its outcome and what the robot measured");
   cmd->add_flag("--json", o->json, "Print the result as JSON");

@@ -17,6 +17,7 @@ add_library(laylearn_robot
   field_geometry.cpp
   head_tracker.cpp
   localisation.cpp
+  percept_delay.cpp
   perception.cpp
   perception_config.cpp
   # the motions of ball acquisition

@@ -47,10 +47,16 @@ HeadAngles HeadTracker::update(const BallPercept& percept, const HeadAngles& mea
   last_frame_time_ = percept.time_s;
   if (percept.valid) {
     if (scanning_ || !has_target_ || (new_frame && percept.seen)) {
-      // Visual servoing on the image error, from where the head actually is (the servos lag).
-      const double pan = measured.pan_deg + settings_.gain * percept.image_azimuth_deg;
+      // Visual servoing on the image error, from where the head was when the image was taken
+      // (the servos lag, and the percept may arrive a latency after its exposure).
+      const HeadAngles from =
+          percept.exposure_head_known
+              ? HeadAngles{percept.exposure_tilt_deg, percept.exposure_pan_deg,
+                           percept.exposure_nod_deg}
+              : measured;
+      const double pan = from.pan_deg + settings_.gain * percept.image_azimuth_deg;
       const double pitch =
-          measured.tilt_deg + measured.nod_deg + settings_.gain * percept.image_elevation_deg;
+          from.tilt_deg + from.nod_deg + settings_.gain * percept.image_elevation_deg;
       target_ = head_for_camera(pan, pitch);
       has_target_ = true;
       if (percept.seen && std::abs(target_.pan_deg) > 1.0)

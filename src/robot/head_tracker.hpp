@@ -30,7 +30,8 @@ class HeadTracker {
   explicit HeadTracker(const HeadTrackerSettings& settings);
 
   // One control step. percept: the latest camera frame (the same frame may be passed on
-  // several steps: a correction is made once per new frame); measured: the head joints now;
+  // several steps: a correction is made once per new frame); measured: the head joints now
+  // (the correction starts from the percept's exposure head angles when it carries them);
   // dt_s: time since the previous call. Returns joint targets within the limits.
   HeadAngles update(const BallPercept& percept, const HeadAngles& measured, double dt_s);
 

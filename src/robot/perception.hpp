@@ -52,6 +52,11 @@ struct BallPercept {
   double image_elevation_deg = 0;
   double diameter_px = 0;         // measured blob diameter (0 when not seen)
   double camera_distance_mm = 0;  // distance camera -> ball centre estimated from the diameter
+  // The head joints' sensed positions when the frame was exposed (set by whoever reads the
+  // joints with the frame, as OPEN-R delivers them). A correction made from this frame's image
+  // error starts from there, so a percept that arrives late does not correct twice.
+  bool exposure_head_known = false;
+  double exposure_tilt_deg = 0, exposure_pan_deg = 0, exposure_nod_deg = 0;
 };
 
 // Why a ball was not seen in a frame, for tests and logs.

@@ -32,13 +32,15 @@ int read_int_in(const ConfigNode& map, const char* key, int fallback, int lo, in
 
 CameraSpec read_camera(const ConfigNode& n) {
   n.check_keys(
-      {"frame_rate_hz", "fov_horizontal_deg", "fov_vertical_deg", "width_px", "height_px"});
+      {"frame_rate_hz", "fov_horizontal_deg", "fov_vertical_deg", "width_px", "height_px",
+       "latency_ms"});
   CameraSpec c;
   c.frame_rate_hz = read_in(n, "frame_rate_hz", c.frame_rate_hz, 1, 1000, "frames per second");
   c.fov_horizontal_deg = read_in(n, "fov_horizontal_deg", c.fov_horizontal_deg, 1, 170, "degrees");
   c.fov_vertical_deg = read_in(n, "fov_vertical_deg", c.fov_vertical_deg, 1, 170, "degrees");
   c.width_px = read_int_in(n, "width_px", c.width_px, 8, 100000, "pixels");
   c.height_px = read_int_in(n, "height_px", c.height_px, 8, 100000, "pixels");
+  c.latency_ms = read_in(n, "latency_ms", c.latency_ms, 0, 1000, "milliseconds");
   return c;
 }
 

@@ -19,6 +19,9 @@ struct CameraSpec {
   double fov_vertical_deg = 45.2;
   int width_px = 208;
   int height_px = 160;
+  // From a frame's exposure to its percept acting on the joints: one frame of processing plus
+  // OPEN-R's 4 x 8 ms joint-command buffer (robot/percept_delay.hpp).
+  double latency_ms = 65.0;
 
   // Focal length in pixels from the horizontal field of view (the vertical one agrees to 3%).
   double focal_px() const;

@@ -41,6 +41,7 @@ AcquisitionBehaviour::AcquisitionBehaviour(Robot& robot, const GaitParams& gait,
       head_(perception.head_tracker),
       percept_(robot.model(), find_camera_rig(robot.model()), robot.robot_model().ball_body(),
                perception.camera, perception.ball, perception_rng),
+      delay_(perception.camera.latency_ms / 1000.0),
       localisation_(robot.model(), robot.robot_model().torso_body(), perception.localisation,
                     localisation_rng),
       decider_(params),
@@ -60,6 +61,8 @@ void AcquisitionBehaviour::begin_trial() {
 
 void AcquisitionBehaviour::restart_senses() {
   percept_.reset();
+  delay_.clear();
+  acting_ = {};
   head_.reset();
   engine_ = WalkEngine(gait_);
 }
@@ -73,7 +76,7 @@ HeadAngles AcquisitionBehaviour::measured_head() const {
 }
 
 void AcquisitionBehaviour::approach(BehaviourFrame& out, bool new_frame) {
-  const BallPercept& p = percept_.last();
+  const BallPercept& p = acting_;
   if (new_frame) {
     const BallPerceptF2 f2{p.valid, p.ball.angle_deg, p.ball.distance_mm};
     if (p.valid && std::abs(p.ball.angle_deg) > 1.0)
@@ -135,8 +138,18 @@ BehaviourFrame AcquisitionBehaviour::step() {
   BehaviourFrame out;
   bool new_frame = false;
   if (percept_.due(robot_.time_s())) {
-    percept_.observe(robot_.data());
-    new_frame = out.camera_frame = true;
+    BallPercept exposed = percept_.observe(robot_.data());
+    const HeadAngles h = measured_head();
+    exposed.exposure_head_known = true;
+    exposed.exposure_tilt_deg = h.tilt_deg;
+    exposed.exposure_pan_deg = h.pan_deg;
+    exposed.exposure_nod_deg = h.nod_deg;
+    delay_.push(exposed);
+    out.camera_frame = true;
+  }
+  if (auto ready = delay_.ready(robot_.time_s())) {
+    acting_ = *ready;
+    new_frame = true;
   }
   switch (state_) {
     case AcquisitionState::search:

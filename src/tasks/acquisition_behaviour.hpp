@@ -15,6 +15,7 @@
 #include "robot/head_tracker.hpp"
 #include "robot/kick_motion.hpp"
 #include "robot/localisation.hpp"
+#include "robot/percept_delay.hpp"
 #include "robot/perception.hpp"
 #include "robot/perception_config.hpp"
 #include "robot/turn_motion.hpp"
@@ -71,7 +72,8 @@ class AcquisitionBehaviour {
   BehaviourFrame step();
 
   AcquisitionState state() const { return state_; }
-  const BallPercept& percept() const { return percept_.last(); }
+  // The percept the behaviour acts on now: the newest frame whose sensing latency has elapsed.
+  const BallPercept& percept() const { return acting_; }
   BallPolar true_ball() const;
   HeadAngles measured_head() const;
   bool attempted() const { return attempted_; }
@@ -91,6 +93,8 @@ class AcquisitionBehaviour {
   WalkEngine engine_;
   HeadTracker head_;
   BallPerception percept_;
+  PerceptDelay delay_;
+  BallPercept acting_{};
   Localisation localisation_;
   ApproachDecider decider_;
   CaptureMotion capture_;

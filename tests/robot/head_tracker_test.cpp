@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/rng.hpp"
 #include "perception_test_rig.hpp"
@@ -79,6 +80,32 @@ TEST(HeadTracker, CorrectsOncePerCameraFrame) {
     const HeadAngles again = tracker.update(frame, {0, 10, 0}, 0.008);
     EXPECT_DOUBLE_EQ(again.pan_deg, first.pan_deg);
   }
+}
+
+// The percept acts two camera frames after its exposure (robot/percept_delay.hpp). Corrected from
+// the head angles of its exposure, the ideal head approaches the ball from one side and settles;
+// corrected from the head angles now, each correction is counted twice and the head overshoots.
+double worst_overshoot(bool use_exposure_head) {
+  HeadTracker tracker(HeadTrackerSettings{});
+  const double ball = 30;  // pan of the ball
+  std::vector<double> pan_at_frame;
+  double head = 0, worst = 0;
+  for (int frame = 0; frame < 40; ++frame) {
+    pan_at_frame.push_back(head);
+    const int exposed = std::max(0, frame - 2);
+    BallPercept p = seen_at(frame / 30.0, ball - pan_at_frame[static_cast<std::size_t>(exposed)], 0);
+    p.exposure_head_known = use_exposure_head;
+    p.exposure_pan_deg = pan_at_frame[static_cast<std::size_t>(exposed)];
+    head = tracker.update(p, {0, head, 0}, 1 / 30.0).pan_deg;
+    worst = std::max(worst, head - ball);
+  }
+  EXPECT_NEAR(head, ball, use_exposure_head ? 0.01 : 1e9);
+  return worst;
+}
+
+TEST(HeadTracker, ALatePerceptCorrectsFromItsExposureHeadAndDoesNotOvershoot) {
+  EXPECT_LE(worst_overshoot(true), 1e-9);
+  EXPECT_GT(worst_overshoot(false), 5.0);
 }
 
 TEST(HeadTracker, HoldsWhileALostBallsEstimatePersists) {

@@ -32,6 +32,8 @@ TEST(PerceptionConfig, ShippedFileHoldsTheDocumentedDefaults) {
   EXPECT_EQ(c.camera.fov_vertical_deg, 45.2);
   EXPECT_EQ(c.camera.width_px, 208);
   EXPECT_EQ(c.camera.height_px, 160);
+  EXPECT_EQ(c.camera.latency_ms, 65);  // one 33 ms frame of processing + the 32 ms buffer
+  EXPECT_EQ(c.camera.latency_ms, d.camera.latency_ms);
   EXPECT_EQ(c.ball.size_noise_sd_px, d.ball.size_noise_sd_px);
   EXPECT_EQ(c.ball.pixel_quantisation, d.ball.pixel_quantisation);
   EXPECT_EQ(c.ball.bearing_noise_sd_deg, d.ball.bearing_noise_sd_deg);
