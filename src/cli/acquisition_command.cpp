@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -104,7 +105,19 @@ void evaluate(const EvaluateOptions& o) {
     }
   }
   if (o.trace) {
-    for (const EvalJob& job : jobs) trace_out << task.traces().take(job.seed.value());
+    // Trials are numbered across the whole run (evaluation j holds trials 12 j ...), so a trace
+    // of several evaluations names each trial once.
+    int first_trial = 0;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      std::istringstream lines(task.traces().take(jobs[j].seed.value()));
+      for (std::string line; std::getline(lines, line);) {
+        if (line.empty()) continue;
+        nlohmann::ordered_json frame = nlohmann::ordered_json::parse(line);
+        frame["trial"] = first_trial + frame["trial"].get<int>();
+        trace_out << frame.dump() << '\n';
+      }
+      first_trial += jobs[j].trials;
+    }
     trace_out.close();
     if (!trace_out) throw std::runtime_error("could not write " + trace_tmp.string());
     std::filesystem::rename(trace_tmp, *o.trace);

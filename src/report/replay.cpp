@@ -35,7 +35,10 @@ json replay_data(const std::vector<TraceTrial>& trials, const std::string& title
                 {"corner_leg_mm", 500},
                 {"centre_circle_diameter_mm", 300},
                 {"ball_radius_mm", 42},
-                {"camera_hfov_deg", 56.9}};
+                {"camera_hfov_deg", 56.9},
+                {"camera_vfov_deg", 45.2},
+                {"camera_height_mm", 221},  // standing (facts section 6)
+                {"camera_range_mm", 4030}};  // the detector's 4-pixel limit (perception.yaml)
   json out = {{"title", title},
               {"field", field},
               {"states", kTraceStates},
