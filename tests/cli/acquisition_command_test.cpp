@@ -23,7 +23,8 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
   // 14 trials: an evaluation of 12 and one of 2.
   const auto one =
       run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed", "3",
-                   "--robots", "1", "--json", "--trace", (dir_ / "t1.jsonl").string()},
+                   "--robots", "1", "--json", "--trace", (dir_ / "t1.jsonl").string(),
+                   "--trials-out", (dir_ / "o1.jsonl").string()},
                   log("one"));
   const auto two =
       run_program({"acquisition", "evaluate", "--gait", gait(), "--trials", "14", "--seed", "3",
@@ -42,19 +43,40 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
   EXPECT_EQ(j["near_wall"]["trials"].get<int>() + j["open_field"]["trials"].get<int>(), 14);
   EXPECT_EQ(j["near_wall"]["successes"].get<int>() + j["open_field"]["successes"].get<int>(), k);
   EXPECT_GT(j["robot_seconds"].get<double>(), 14.0);
-  // The trace: one line per camera frame, every line with the agreed fields, trials 0..11 then
-  // 0..1, and exactly one capture_attempt per attempted trial.
+  // The trace: one line per camera frame, every line with the agreed fields, trials numbered
+  // 0..13 across the two evaluations, and one success event per success.
   const std::string trace = read(dir_ / "t1.jsonl");
   std::istringstream in(trace);
-  int lines = 0, successes = 0;
+  int lines = 0, successes = 0, last_trial = -1;
   for (std::string line; std::getline(in, line); ++lines) {
     const auto x = nlohmann::json::parse(line);
+    EXPECT_GE(x["trial"].get<int>(), last_trial);
+    last_trial = x["trial"];
     for (const char* key : {"t", "trial", "robot", "ball", "head", "percept", "state", "events"})
       ASSERT_TRUE(x.contains(key)) << key << " in " << line;
     for (const auto& e : x["events"]) successes += e == "success";
   }
   EXPECT_GT(lines, 14 * 30);
   EXPECT_EQ(successes, k);
+  EXPECT_EQ(last_trial, 13);
+  // --trials-out: one line per trial, in order, agreeing with the summary.
+  std::istringstream per_trial(read(dir_ / "o1.jsonl"));
+  int rows = 0, ok = 0, near = 0;
+  for (std::string line; std::getline(per_trial, line); ++rows) {
+    const auto x = nlohmann::json::parse(line);
+    EXPECT_EQ(x["evaluation"], rows < 12 ? 0 : 1);
+    EXPECT_EQ(x["trial"], rows < 12 ? rows : rows - 12);
+    ok += x["success"].get<bool>();
+    near += x["near_wall"].get<bool>();
+    EXPECT_GT(x["robot_seconds"].get<double>(), 0);
+    if (x["attempted"].get<bool>()) {
+      EXPECT_TRUE(x.contains("attempt_true_distance_mm"));
+      EXPECT_TRUE(x.contains("sensed_tilt_deg"));
+    }
+  }
+  EXPECT_EQ(rows, 14);
+  EXPECT_EQ(ok, k);
+  EXPECT_EQ(near, j["near_wall"]["trials"].get<int>());
 }
 
 TEST_F(AcquisitionCommand, BadInputExitsWithStatusTwo) {
