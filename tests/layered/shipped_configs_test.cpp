@@ -22,7 +22,8 @@ TEST_P(ShippedConfig, ReadsAndBuildsItsTaskAndLearner) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedConfig,
-                         ::testing::Values("quadratic.yaml", "bernoulli.yaml", "gait.yaml", "gait-demo.yaml"));
+                         ::testing::Values("quadratic.yaml", "bernoulli.yaml", "gait.yaml", "gait-demo.yaml",
+                                           "acquisition.yaml", "acquisition-initial-gait.yaml"));
 
 TEST(ShippedConfig, TheGaitConfigIsThePapersLayerOne) {
   const LearnConfig c = read_learn_config(std::string(LAYLEARN_SOURCE_DIR) + "/configs/gait.yaml");
