@@ -19,6 +19,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math's distributions (core/stats)
 
 # Warnings as errors on the project's own code only (an interface target every room links).
 add_library(laylearn_warnings INTERFACE)

@@ -12,4 +12,4 @@ add_library(laylearn_core
 target_include_directories(laylearn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(laylearn_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE laylearn_warnings)
+  PRIVATE Boost::headers laylearn_warnings)

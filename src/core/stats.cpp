@@ -1,6 +1,7 @@
 #include "core/stats.hpp"
 
 #include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,6 +18,12 @@ std::pair<double, double> wilson_interval(long successes, long n, double z) {
   const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
   const double half = z / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+double student_t_quantile(double p, double df) {
+  if (!(p > 0 && p < 1 && df > 0 && std::isfinite(df)))
+    throw std::invalid_argument("student_t_quantile: need 0 < p < 1 and finite df > 0");
+  return boost::math::quantile(boost::math::students_t_distribution<double>(df), p);
 }
 
 }  // namespace laylearn

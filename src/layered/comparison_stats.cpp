@@ -2,34 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
+
+#include "core/stats.hpp"
 
 namespace laylearn {
 namespace {
-
-// P(|T| < t) for Student's t with integer df (Abramowitz & Stegun 26.7.3 and 26.7.4: a finite
-// series in theta = atan(t / sqrt(df))).
-double t_central_probability(double t, int df) {
-  const double theta = std::atan(t / std::sqrt(static_cast<double>(df)));
-  const double c2 = std::cos(theta) * std::cos(theta);
-  const double s = std::sin(theta);
-  if (df % 2 == 0) {
-    double term = 1, sum = 1;
-    for (int k = 2; k <= df - 2; k += 2) {
-      term *= c2 * (k - 1) / k;
-      sum += term;
-    }
-    return s * sum;
-  }
-  if (df == 1) return 2 * theta / std::numbers::pi;
-  double term = std::cos(theta), sum = term;
-  for (int k = 3; k <= df - 2; k += 2) {
-    term *= c2 * (k - 1) / k;
-    sum += term;
-  }
-  return 2 / std::numbers::pi * (theta + s * sum);
-}
 
 double x_of(const CurveSample& p, CurveAxis axis) {
   return axis == CurveAxis::trials ? static_cast<double>(p.trials) : p.robot_seconds;
@@ -39,14 +17,7 @@ double x_of(const CurveSample& p, CurveAxis axis) {
 
 double student_t_975(int df) {
   if (df < 1) throw std::invalid_argument("student_t_975: df must be >= 1");
-  // The central probability rises monotonically in t: bisection to double precision.
-  double lo = 0, hi = 1;
-  while (t_central_probability(hi, df) < 0.95) hi *= 2;
-  for (int i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (t_central_probability(mid, df) < 0.95 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return student_t_quantile(0.975, df);
 }
 
 MeanInterval mean_ci95(std::span<const double> values) {

@@ -6,6 +6,8 @@
 #include <span>
 #include <string>
 
+#include "core/stats.hpp"  // student_t_quantile
+
 namespace laylearn {
 
 struct Interval {
@@ -15,8 +17,6 @@ struct Interval {
 
 // Wilson score interval for k successes in n > 0 trials at z = 1.959964 (95%).
 Interval wilson95(long k, long n);
-// The p-quantile (0 < p < 1) of Student's t distribution with df > 0 degrees of freedom.
-double student_t_quantile(double p, double df);
 // mean +- t(0.975, n-1) s / sqrt(n); none for fewer than two values.
 std::optional<Interval> t_interval95(std::span<const double> values);
 bool all_binary(std::span<const double> values);  // every value exactly 0 or 1
