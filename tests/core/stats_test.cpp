@@ -46,5 +46,21 @@ TEST(WilsonInterval, RefusesImpossibleCounts) {
   EXPECT_EQ(hi, 1.0);
 }
 
+// Student's t quantiles against the printed tables (e.g. NIST/SEMATECH e-Handbook 1.3.6.7.2).
+TEST(StudentTQuantile, MatchesTheTablesAndTheNormalLimit) {
+  EXPECT_NEAR(student_t_quantile(0.975, 1), 12.7062047, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 4), 2.7764451, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 9), 2.2621572, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.95, 20), 1.7247182, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.025, 9), -2.2621572, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 1e7), 1.959964, 1e-5);
+  // A non-integer df lies between its integer neighbours (t(0.975): 4.303 at 2, 3.182 at 3).
+  EXPECT_LT(student_t_quantile(0.975, 2.5), student_t_quantile(0.975, 2));
+  EXPECT_GT(student_t_quantile(0.975, 2.5), student_t_quantile(0.975, 3));
+  EXPECT_THROW(student_t_quantile(0.0, 5), std::invalid_argument);
+  EXPECT_THROW(student_t_quantile(1.0, 5), std::invalid_argument);
+  EXPECT_THROW(student_t_quantile(0.5, 0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace laylearn
