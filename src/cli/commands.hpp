@@ -14,5 +14,6 @@ void add_run_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_robot_serve_command(CLI::App& app);  // after add_robot_commands
 void add_acquisition_commands(CLI::App& app);
+void add_reproduce_command(CLI::App& app);
 
 }  // namespace laylearn::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   laylearn::cli::add_report_command(app);
   laylearn::cli::add_robot_serve_command(app);
   laylearn::cli::add_acquisition_commands(app);
+  laylearn::cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -133,11 +133,15 @@ Experiment read_experiment(const StackRequest& req) {
 }
 
 StackSummary run_stack(const StackRequest& req, std::ostream& progress) {
-  const Experiment e = read_experiment(req);
+  return run_stack(read_experiment(req), req.out, req.resume, progress);
+}
+
+StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
+                       std::ostream& progress) {
   const YAML::Node resolved = check_experiment(e);
-  const StackDirectory dir{fs::absolute(req.out).lexically_normal()};
+  const StackDirectory dir{fs::absolute(out).lexically_normal()};
   Manifest manifest;
-  if (req.resume) {
+  if (resume) {
     manifest = check_resumable_stack(dir, resolved, e);
   } else {
     check_new_stack_directory(dir);

@@ -48,6 +48,10 @@ struct StackDirectory {
 // space or learner, a --resume that does not fit) is an InputError thrown before the output
 // directory is created or changed.
 StackSummary run_stack(const StackRequest& request, std::ostream& progress);
+// The same for an experiment already read (and its overrides applied): `reproduce` builds one
+// stack of three gait/acquisition pairs from one experiment file.
+StackSummary run_stack(const Experiment& experiment, const std::filesystem::path& out, bool resume,
+                       std::ostream& progress);
 
 // The experiment read with the request's overrides applied.
 Experiment read_experiment(const StackRequest& request);

@@ -2,6 +2,7 @@
 // experiments are data, and this keeps them from going stale.
 #include <gtest/gtest.h>
 
+#include "layered/experiment.hpp"
 #include "layered/learn_config.hpp"
 #include "learn/registry.hpp"
 #include "tasks/task_registry.hpp"
@@ -34,6 +35,41 @@ TEST(ShippedConfig, TheGaitConfigIsThePapersLayerOne) {
   const auto learner = make_learner(c.learner, c.space, Seed(1));
   EXPECT_EQ(learner->ask().size(), 15u);  // t = 15
   EXPECT_EQ(learner->settings()["step_size"], 2.0);
+}
+
+// The paper's stack (and its demonstration budget) pass the stack's up-front validation: every
+// layer's task and learner built, the acquisition task handed a gait-layer result.
+class ShippedExperiment : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedExperiment, PassesTheStacksUpFrontChecks) {
+  const Experiment e = read_experiment(std::string(LAYLEARN_SOURCE_DIR) + "/configs/" + GetParam());
+  ASSERT_EQ(e.layers.size(), 2u);
+  EXPECT_EQ(e.layers[0].name, "gait");
+  EXPECT_EQ(e.layers[1].name, "acquisition");
+  ASSERT_EQ(e.layers[1].uses.size(), 1u);
+  EXPECT_EQ(e.layers[1].uses[0].layer, "gait");
+  EXPECT_EQ(e.layers[1].uses[0].setting, "gait");
+  const YAML::Node resolved = check_experiment(e);
+  EXPECT_EQ(resolved["layers"].size(), 2u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Configs, ShippedExperiment,
+                         ::testing::Values("paper.yaml", "paper-quick.yaml"));
+
+TEST(ShippedExperiment, ThePaperStackHasTheLayersOfTheTwoLearnConfigs) {
+  const std::string dir = std::string(LAYLEARN_SOURCE_DIR) + "/configs/";
+  const Experiment e = read_experiment(dir + "paper.yaml");
+  const LearnConfig gait = read_learn_config(dir + "gait.yaml");
+  const LearnConfig acq = read_learn_config(dir + "acquisition.yaml");
+  for (const auto& [layer, config] : {std::pair{&e.layers[0], &gait}, std::pair{&e.layers[1], &acq}}) {
+    EXPECT_EQ(layer->config.space, config->space) << layer->name;
+    EXPECT_EQ(layer->config.trials_per_policy, config->trials_per_policy) << layer->name;
+    EXPECT_TRUE(layer->config.budget.iterations == config->budget.iterations) << layer->name;
+    EXPECT_EQ(layer->config.final_trials, config->final_trials) << layer->name;
+    const auto a = make_learner(layer->config.learner, layer->config.space, Seed(1));
+    const auto b = make_learner(config->learner, config->space, Seed(1));
+    EXPECT_EQ(a->settings(), b->settings()) << layer->name;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,47 @@
+// laylearn reproduce --out DIR [--quick | --plan FILE] [--robots R] [--seed S] [--resume]
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "reproduce/plan.hpp"
+#include "reproduce/reproduction.hpp"
+
+namespace laylearn::cli {
+
+void add_reproduce_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "reproduce",
+      "Fidelman & Stone (2004) end to end: gaits A, B, C each learned with acquisition on top, "
+      "then Tables III and IV and Fig. 5 on fresh trials, beside the paper (docs/reproduce.md)");
+  struct Options {
+    std::string out, plan;
+    bool quick = false, resume = false;
+    std::optional<std::uint64_t> seed;
+    std::optional<int> robots;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("--out", opt->out, "The run directory to create (or, with --resume, continue)")
+      ->required();
+  auto* quick = cmd->add_flag("--quick", opt->quick,
+                              "The demonstration plan configs/reproduce-quick.yaml (minutes)");
+  cmd->add_option("--plan", opt->plan, "A plan file (default: configs/reproduce.yaml)")
+      ->excludes(quick);
+  cmd->add_option("--seed", opt->seed, "The run seed (overrides the stack file's `seed`)");
+  cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (changes no result)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--resume", opt->resume, "Continue the interrupted reproduction in --out");
+  cmd->callback([opt] {
+    ReproduceRequest r;
+    r.plan = !opt->plan.empty() ? std::filesystem::path(opt->plan)
+                                : (opt->quick ? quick_plan_path() : full_plan_path());
+    r.out = opt->out;
+    r.seed = opt->seed;
+    r.robots = opt->robots;
+    r.resume = opt->resume;
+    const ReproduceSummary s = run_reproduction(r, std::cerr);
+    std::cout << "report: " << s.report.string() << std::endl;
+  });
+}
+
+}  // namespace laylearn::cli

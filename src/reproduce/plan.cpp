@@ -1,0 +1,121 @@
+#include "reproduce/plan.hpp"
+
+#include "core/config_node.hpp"
+#include "core/errors.hpp"
+#include "layered/stack.hpp"
+#include "robot/gait_file.hpp"
+
+namespace laylearn {
+namespace fs = std::filesystem;
+namespace {
+
+int sized(const ConfigNode& node, std::int64_t lo, std::int64_t hi) {
+  const std::int64_t v = node.as_int();
+  if (v < lo || v > hi) {
+    node.fail("a whole number from " + std::to_string(lo) + " to " + std::to_string(hi),
+              std::to_string(v));
+  }
+  return static_cast<int>(v);
+}
+
+EvaluationSizes read_sizes(const ConfigNode& node) {
+  node.expect_map();
+  node.check_keys({"speed_traversals", "curve_trials", "repeats", "repeat_trials",
+                   "table_trials", "cross_trials", "trace_trials"});
+  EvaluationSizes s;
+  s.speed_traversals = sized(node.at("speed_traversals"), 1, 100000);
+  s.curve_trials = sized(node.at("curve_trials"), 1, 100000);
+  s.repeats = sized(node.at("repeats"), 1, 100);
+  s.repeat_trials = sized(node.at("repeat_trials"), 1, 100000);
+  s.table_trials = sized(node.at("table_trials"), 1, 100000);
+  s.cross_trials = sized(node.at("cross_trials"), 1, 100000);
+  s.trace_trials = sized(node.at("trace_trials"), 0, 1000);
+  return s;
+}
+
+// The stack file must be the paper's two layers; which is which is read from the names.
+void check_paper_stack(const Experiment& e) {
+  const std::string file = e.file.string();
+  const std::string expected =
+      "two layers: 'gait' (task gait_traversal) and 'acquisition' (task ball_acquisition, "
+      "uses: [gait])";
+  if (e.layers.size() != 2) {
+    throw InputError(file, "layers", expected, std::to_string(e.layers.size()) + " layers");
+  }
+  const Layer& gait = e.layers[0];
+  const Layer& acq = e.layers[1];
+  if (gait.name != "gait" || acq.name != "acquisition") {
+    throw InputError(file, "layers", expected,
+                     "layers named '" + gait.name + "' and '" + acq.name + "'");
+  }
+  if (gait.config.task.at("name").as_string() != "gait_traversal") {
+    throw InputError(file, "layers[gait].task.name", "gait_traversal",
+                     "'" + gait.config.task.at("name").as_string() + "'");
+  }
+  if (acq.config.task.at("name").as_string() != "ball_acquisition") {
+    throw InputError(file, "layers[acquisition].task.name", "ball_acquisition",
+                     "'" + acq.config.task.at("name").as_string() + "'");
+  }
+  if (acq.uses.size() != 1 || acq.uses[0].layer != "gait" || acq.uses[0].setting != "gait") {
+    throw InputError(file, "layers[acquisition].uses", "[gait] (the learned gait as `gait:`)",
+                     acq.uses.empty() ? "no uses" : "another use");
+  }
+}
+
+}  // namespace
+
+std::string gait_layer_name(const std::string& gait) { return "gait_" + gait; }
+std::string acquisition_layer_name(const std::string& gait) { return "acquisition_" + gait; }
+
+fs::path full_plan_path() { return fs::path(configs_dir()) / "reproduce.yaml"; }
+fs::path quick_plan_path() { return fs::path(configs_dir()) / "reproduce-quick.yaml"; }
+
+ReproducePlan read_reproduce_plan(const fs::path& file, std::optional<std::uint64_t> seed,
+                                  std::optional<int> robots) {
+  const ConfigNode root = ConfigNode::load_file(file.string());
+  root.expect_map();
+  root.check_keys({"stack", "evaluations"});
+  ReproducePlan plan;
+  plan.file = file;
+  plan.sizes = read_sizes(root.at("evaluations"));
+  const ConfigNode stack_node = root.at("stack");
+  plan.stack = stack_node.as_string();
+  if (plan.stack.is_relative()) plan.stack = file.parent_path() / plan.stack;
+  std::error_code ec;
+  if (!fs::is_regular_file(plan.stack, ec)) {
+    stack_node.fail("an experiment file (relative to the plan's folder)",
+                    "'" + plan.stack.string() + "', which does not exist");
+  }
+  // Each gait's pair is read from the file anew, so the six layers share no YAML tree (a task
+  // node is written in place when a lower result is handed over).
+  for (const std::string& g : kReproduceGaits) {
+    Experiment pair = read_experiment(StackRequest{plan.stack, {}, seed, robots, false});
+    check_paper_stack(pair);
+    plan.experiment.file = pair.file;
+    plan.experiment.seed = pair.seed;
+    plan.experiment.robots = pair.robots;
+    Layer gait = pair.layers[0], acq = pair.layers[1];
+    gait.name = gait.config.layer = gait_layer_name(g);
+    acq.name = acq.config.layer = acquisition_layer_name(g);
+    acq.uses[0].layer = gait.name;
+    plan.experiment.layers.push_back(gait);
+    plan.experiment.layers.push_back(acq);
+  }
+  return plan;
+}
+
+nlohmann::ordered_json ReproducePlan::to_json() const {
+  nlohmann::ordered_json j;
+  j["seed"] = experiment.seed;
+  j["gaits"] = kReproduceGaits;
+  j["evaluations"] = {{"speed_traversals", sizes.speed_traversals},
+                      {"curve_trials", sizes.curve_trials},
+                      {"repeats", sizes.repeats},
+                      {"repeat_trials", sizes.repeat_trials},
+                      {"table_trials", sizes.table_trials},
+                      {"cross_trials", sizes.cross_trials},
+                      {"trace_trials", sizes.trace_trials}};
+  return j;
+}
+
+}  // namespace laylearn
