@@ -236,7 +236,7 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
              << (head.kind == EvaluationKind::speed ? std::string("gait traversals")
                                                     : "ball acquisition on gait " + head.gait)
              << (head.kind == EvaluationKind::trace ? " (traced)" : "") << ", " << trials_total
-             << " trials" << std::endl;
+             << (head.kind == EvaluationKind::speed ? " traversals" : " trials") << std::endl;
     const std::unique_ptr<Task> task = make_task(head.kind, head.gait);
 
     std::vector<EvalJob> jobs;
@@ -281,8 +281,9 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
       const std::size_t left = --remaining[e - first];
       if (left == 0 || (pe.trials - static_cast<int>(left)) % kTrialsPerJob == 0) {
         progress << "  evaluation " << e + 1 << "/" << n << " " << pe.id << " (" << pe.policy_of
-                 << " on gait " << pe.gait << "): " << pe.trials - static_cast<int>(left) << "/"
-                 << pe.trials << " trials" << std::endl;
+                 << (pe.kind == EvaluationKind::speed ? "" : " on gait " + pe.gait) << "): "
+                 << pe.trials - static_cast<int>(left) << "/" << pe.trials
+                 << (pe.kind == EvaluationKind::speed ? " traversals" : " trials") << std::endl;
       }
       log_finished();
     });

@@ -1,5 +1,6 @@
 #include "reproduce/paper_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -89,6 +90,11 @@ Repeated repeated(const Numbers& n, const std::vector<std::string>& roles) {
   for (const std::string& role : roles) r.rates.push_back(n.rate(role).value());
   r.mean = laylearn::mean(r.rates);
   r.ci = t_interval95(r.rates);
+  // A rate lies in [0, 1]; with few evaluations the t-interval would reach past either end.
+  if (r.ci) {
+    r.ci->lo = std::max(0.0, r.ci->lo);
+    r.ci->hi = std::min(1.0, r.ci->hi);
+  }
   return r;
 }
 
@@ -179,7 +185,11 @@ ReportExtras paper_report(const ReproducePlan& plan, const EvaluationPlan& ev,
     j["initial_policy_success"] = init.value();
     j["initial_policy_ci95"] = ci_json(init.ci());
     j["initial_policy_trials"] = init.trials;
-    j["best_policy"] = ojson::parse(as.to_json(results.best.at(g)).dump());
+    ojson best_policy = ojson::object();  // in the space's order, as Table III
+    for (std::size_t i = 0; i < as.size(); ++i) {
+      best_policy[as[i].name] = results.best.at(g)[static_cast<Eigen::Index>(i)];
+    }
+    j["best_policy"] = best_policy;
     j["best_success"] = best.value();
     j["best_ci95"] = ci_json(best.ci());
     j["best_trials"] = best.trials;

@@ -129,7 +129,9 @@ TEST_F(ReproduceCommand, RunsEndToEndKilledOrCutResumesToTheSameReport) {
   EXPECT_FALSE(read(dir_ / "whole/layers/acquisition_A/traces.jsonl").empty());
   const std::string evaluations = read(dir_ / "whole/evaluations.jsonl");
   const std::size_t planned = count_lines(evaluations);
-  EXPECT_GE(planned, 15u);
+  // At least the 4 speeds, 2 x 2 on gait A, 2 on B and C, the traces (identical evaluations,
+  // e.g. a learned policy equal to the initial one, run once).
+  ASSERT_GE(planned, 9u);
 
   // Killed by SIGKILL once a few evaluations are logged, then resumed.
   const std::string log = (dir_ / "log-killed").string();
@@ -149,14 +151,14 @@ TEST_F(ReproduceCommand, RunsEndToEndKilledOrCutResumesToTheSameReport) {
   // Cut by hand: the last evaluations gone, a torn line in their place, no report.
   fs::copy(dir_ / "whole", dir_ / "cut", fs::copy_options::recursive);
   std::string head = evaluations;
-  for (int k = 0; k < 4; ++k) head.erase(head.rfind('\n', head.size() - 2) + 1);
+  for (int k = 0; k < 3; ++k) head.erase(head.rfind('\n', head.size() - 2) + 1);
   std::ofstream(dir_ / "cut/evaluations.jsonl", std::ios::binary | std::ios::trunc)
       << head << "{\"id\":\"tor";
   fs::remove(dir_ / "cut/report.json");
   fs::remove(dir_ / "cut/report.md");
   const auto cut = reproduce("cut", {"--resume", "--robots", "1"});
   ASSERT_EQ(cut.status, 0) << cut.err;
-  EXPECT_NE(cut.err.find(std::to_string(planned - 4) + " finished earlier"), std::string::npos)
+  EXPECT_NE(cut.err.find(std::to_string(planned - 3) + " finished earlier"), std::string::npos)
       << cut.err;
 
   for (const std::string out : {"killed", "cut"}) {
