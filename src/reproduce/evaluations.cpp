@@ -142,10 +142,9 @@ EvaluationPlan plan_evaluations(const EvaluationSizes& s, const StackResults& r)
   for (std::size_t i = 0; i < r.curve_a.recommendations.size(); ++i) {
     const CurveSample& at = r.curve_a.points[i];
     const std::string name = "iteration " + std::to_string(i) + " of A";
-    const std::size_t e =
-        plan.add("curve/A/" + std::to_string(i),
-                 evaluation(K::acquisition, "A", name, as, r.curve_a.recommendations[i], 0,
-                            s.curve_trials));
+    const std::size_t e = plan.add(
+        "curve/A/" + std::to_string(i),
+        evaluation(K::acquisition, "A", name, as, r.curve_a.recommendations[i], 0, s.curve_trials));
     plan.curve.push_back({static_cast<long>(i), static_cast<long>(at.trials), at.robot_seconds, e});
   }
   // Gaits B and C: their own initial and best policy, and gait A's best (Table IV), on set 0.
@@ -168,8 +167,8 @@ std::vector<std::pair<int, Seed>> evaluation_jobs(const PlannedEvaluation& e, st
   const Seed root = Seed(seed).child("reproduce");
   const bool speed = e.kind == EvaluationKind::speed;
   const int per_job = speed ? kTraversalsPerJob : kTrialsPerJob;
-  const Seed base =
-      speed ? root.child("speed") : root.child("trials").child(static_cast<std::uint64_t>(e.trial_set));
+  const Seed base = speed ? root.child("speed")
+                          : root.child("trials").child(static_cast<std::uint64_t>(e.trial_set));
   std::vector<std::pair<int, Seed>> jobs;
   for (int left = e.trials, j = 0; left > 0; left -= per_job, ++j) {
     jobs.emplace_back(std::min(per_job, left), base.child(static_cast<std::uint64_t>(j)));
@@ -192,16 +191,18 @@ EvaluationLog::EvaluationLog(const fs::path& file, const EvaluationPlan& plan) :
       throw InputError(where, "", "an evaluation record (docs/reproduce.md)", "something else");
     }
     if (lines_.size() >= plan.evaluations.size()) {
-      throw InputError(where, "", "at most " + std::to_string(plan.evaluations.size()) +
-                                      " evaluations (the plan's)", "more");
+      throw InputError(
+          where, "",
+          "at most " + std::to_string(plan.evaluations.size()) + " evaluations (the plan's)",
+          "more");
     }
     const ojson spec = plan.evaluations[lines_.size()].spec();
     for (const auto& [key, value] : spec.items()) {
       if (!line.contains(key) || line[key] != value) {
-        throw InputError(where, key,
-                         "the plan's evaluation " + spec["id"].get<std::string>() + ": " +
-                             value.dump(),
-                         line.contains(key) ? line[key].dump() : "nothing");
+        throw InputError(
+            where, key,
+            "the plan's evaluation " + spec["id"].get<std::string>() + ": " + value.dump(),
+            line.contains(key) ? line[key].dump() : "nothing");
       }
     }
     lines_.push_back(line);
@@ -266,10 +267,10 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
       while (next < last && remaining[next - first] == 0 &&
              plan.evaluations[next].kind != EvaluationKind::trace) {
         log.append(finish(next));
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                          started).count();
-        timing_log.append(ojson({{"id", plan.evaluations[next].id}, {"batch_wall_seconds", wall}})
-                              .dump());
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        timing_log.append(
+            ojson({{"id", plan.evaluations[next].id}, {"batch_wall_seconds", wall}}).dump());
         ++next;
       }
     };
@@ -281,8 +282,8 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
       const std::size_t left = --remaining[e - first];
       if (left == 0 || (pe.trials - static_cast<int>(left)) % kTrialsPerJob == 0) {
         progress << "  evaluation " << e + 1 << "/" << n << " " << pe.id << " (" << pe.policy_of
-                 << (pe.kind == EvaluationKind::speed ? "" : " on gait " + pe.gait) << "): "
-                 << pe.trials - static_cast<int>(left) << "/" << pe.trials
+                 << (pe.kind == EvaluationKind::speed ? "" : " on gait " + pe.gait)
+                 << "): " << pe.trials - static_cast<int>(left) << "/" << pe.trials
                  << (pe.kind == EvaluationKind::speed ? " traversals" : " trials") << std::endl;
       }
       log_finished();
@@ -298,10 +299,10 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
         ojson line = finish(e);
         line["trace_file"] = write_traces(*task, seeds);
         log.append(line);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                          started).count();
-        timing_log.append(ojson({{"id", plan.evaluations[e].id}, {"batch_wall_seconds", wall}})
-                              .dump());
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        timing_log.append(
+            ojson({{"id", plan.evaluations[e].id}, {"batch_wall_seconds", wall}}).dump());
         progress << "  traces: " << line["trace_file"].get<std::string>() << std::endl;
       }
     }

@@ -67,7 +67,7 @@ struct EvaluationPlan {
 struct StackResults {
   ParameterSpace gait_space, acquisition_space;
   std::map<std::string, Policy> gait, best;  // each gait's learned gait and acquisition policy
-  RunTrace curve_a;                           // gait A's acquisition bases, iteration by iteration
+  RunTrace curve_a;                          // gait A's acquisition bases, iteration by iteration
 };
 
 EvaluationPlan plan_evaluations(const EvaluationSizes& sizes, const StackResults& results);

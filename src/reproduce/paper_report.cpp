@@ -69,7 +69,9 @@ std::string num(double v, int digits = 4) {
   return s.str();
 }
 std::string ci_pct(const Interval& i) { return "[" + pct(i.lo) + ", " + pct(i.hi) + "]"; }
-std::string hours(double seconds) { return num(seconds, 6) + " s (" + num(seconds / 3600, 3) + " h)"; }
+std::string hours(double seconds) {
+  return num(seconds, 6) + " s (" + num(seconds / 3600, 3) + " h)";
+}
 ojson ci_json(const Interval& i) { return ojson::array({i.lo, i.hi}); }
 ojson ci_json(const std::optional<Interval>& i) { return i ? ci_json(*i) : ojson(); }
 
@@ -99,7 +101,8 @@ Repeated repeated(const Numbers& n, const std::vector<std::string>& roles) {
 }
 
 std::vector<std::string> initial_roles(const std::string& g, int repeats) {
-  return g == "A" ? repeat_roles("initial", repeats) : std::vector<std::string>{"initial/" + g + "/r0"};
+  return g == "A" ? repeat_roles("initial", repeats)
+                  : std::vector<std::string>{"initial/" + g + "/r0"};
 }
 std::vector<std::string> best_roles(const std::string& g, int repeats) {
   return g == "A" ? repeat_roles("best", repeats) : std::vector<std::string>{"best/" + g + "/r0"};
@@ -123,17 +126,18 @@ Speed speed(const ojson& l) {
 
 }  // namespace
 
-Plot fig5_plot(const ReproducePlan& plan, const EvaluationPlan& ev, const std::vector<ojson>& lines) {
+Plot fig5_plot(const ReproducePlan& plan, const EvaluationPlan& ev,
+               const std::vector<ojson>& lines) {
   const Numbers n(ev, lines);
   Plot p;
   p.title = "Fig. 5, gait A: ball-acquisition success of each iteration's base policy";
   p.x_label = "iteration";
   p.y_label = "success rate";
   p.y_range = {0.0, 1.0};
-  PlotSeries curve{"base policy, " + std::to_string(plan.sizes.curve_trials) +
-                       " fresh trials each (Wilson 95%)",
-                   {},
-                   true};
+  PlotSeries curve{
+      "base policy, " + std::to_string(plan.sizes.curve_trials) + " fresh trials each (Wilson 95%)",
+      {},
+      true};
   for (const CurveStep& c : ev.curve) {
     const Rate r = n.rate(lines.at(c.evaluation)["id"].get<std::string>());
     const Interval i = r.ci();
@@ -197,7 +201,9 @@ ReportExtras paper_report(const ReproducePlan& plan, const EvaluationPlan& ev,
       ojson reps = ojson::object();
       for (const std::string who : {"initial", "best"}) {
         const Repeated r = repeated(n, repeat_roles(who, s.repeats));
-        reps[who] = {{"rates", r.rates}, {"mean", r.mean}, {"ci95", ci_json(r.ci)},
+        reps[who] = {{"rates", r.rates},
+                     {"mean", r.mean},
+                     {"ci95", ci_json(r.ci)},
                      {"trials_each", s.repeat_trials}};
       }
       j["repeats"] = reps;
@@ -261,7 +267,8 @@ ReportExtras paper_report(const ReproducePlan& plan, const EvaluationPlan& ev,
   for (std::size_t i = 0; i < as.size(); ++i) md << "---|";
   md << "---|---|---|---|---|\n";
   const auto policy_cells = [&](const Policy& p) {
-    for (std::size_t i = 0; i < as.size(); ++i) md << " " << num(p[static_cast<Eigen::Index>(i)]) << " |";
+    for (std::size_t i = 0; i < as.size(); ++i)
+      md << " " << num(p[static_cast<Eigen::Index>(i)]) << " |";
   };
   for (const std::string& g : kReproduceGaits) {
     const Rate init = n.rate(initial_roles(g, s.repeats));
@@ -280,7 +287,8 @@ ReportExtras paper_report(const ReproducePlan& plan, const EvaluationPlan& ev,
   }
   md << "\nGait A's rows pool " << s.repeats << " evaluations of " << s.repeat_trials
      << " trials (the paper: 500 trials for gait A, 100 for B and C); gaits B and C: "
-     << s.table_trials << " trials each. Every row of a gait shares its trial set(s): the same "
+     << s.table_trials
+     << " trials each. Every row of a gait shares its trial set(s): the same "
         "starting placements.\n";
 
   md << "\n### Table IV: gait A's best policy on the other gaits\n\n"
@@ -319,9 +327,10 @@ ReportExtras paper_report(const ReproducePlan& plan, const EvaluationPlan& ev,
     for (double v : r.rates) rates += (rates.empty() ? "" : ", ") + pct(v);
     md << "| " << who << " | **" << pct(r.mean) << "** | " << (r.ci ? ci_pct(*r.ci) : "-") << " | "
        << rates << " | "
-       << (who == "initial" ? pct(kPaperInitialSuccess.at("A"))
-                            : pct(kPaperBest.at("A").success) + " after " +
-                                  std::to_string(kPaperIterationsA) + " iterations (768 trials, about 3 h)")
+       << (who == "initial"
+               ? pct(kPaperInitialSuccess.at("A"))
+               : pct(kPaperBest.at("A").success) + " after " + std::to_string(kPaperIterationsA) +
+                     " iterations (768 trials, about 3 h)")
        << " |\n";
   }
   const CurveStep& end = ev.curve.back();

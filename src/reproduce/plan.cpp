@@ -20,8 +20,8 @@ int sized(const ConfigNode& node, std::int64_t lo, std::int64_t hi) {
 
 EvaluationSizes read_sizes(const ConfigNode& node) {
   node.expect_map();
-  node.check_keys({"speed_traversals", "curve_trials", "repeats", "repeat_trials",
-                   "table_trials", "cross_trials", "trace_trials"});
+  node.check_keys({"speed_traversals", "curve_trials", "repeats", "repeat_trials", "table_trials",
+                   "cross_trials", "trace_trials"});
   EvaluationSizes s;
   s.speed_traversals = sized(node.at("speed_traversals"), 1, 100000);
   s.curve_trials = sized(node.at("curve_trials"), 1, 100000);

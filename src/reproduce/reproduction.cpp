@@ -45,14 +45,14 @@ void check_saved_plan(const fs::path& file, const ojson& now) {
     if (key == "evaluations") {
       for (const auto& [k, v] : value.items()) {
         if (!saved.contains(key) || !saved[key].contains(k) || saved[key][k] != v) {
-          throw InputError(file.string(), key + "." + k,
-                           v.dump() + " (a resumed reproduction keeps its plan)",
-                           saved.contains(key) && saved[key].contains(k) ? saved[key][k].dump()
-                                                                         : "nothing");
+          throw InputError(
+              file.string(), key + "." + k, v.dump() + " (a resumed reproduction keeps its plan)",
+              saved.contains(key) && saved[key].contains(k) ? saved[key][k].dump() : "nothing");
         }
       }
     } else if (!saved.contains(key) || saved[key] != value) {
-      throw InputError(file.string(), key, value.dump() + " (a resumed reproduction keeps its plan)",
+      throw InputError(file.string(), key,
+                       value.dump() + " (a resumed reproduction keeps its plan)",
                        saved.contains(key) ? saved[key].dump() : "nothing");
     }
   }
@@ -99,7 +99,8 @@ ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& pro
       return make_task(c.task, c.space, c.dir());
     }
     const Layer& layer = layer_named(plan.experiment, acquisition_layer_name(gait));
-    const LearnConfig c = with_inputs(layer, {{gait_layer_name(gait), result_of(dir, gait_layer_name(gait))}});
+    const LearnConfig c =
+        with_inputs(layer, {{gait_layer_name(gait), result_of(dir, gait_layer_name(gait))}});
     std::unique_ptr<Task> task = make_task(c.task, c.space, c.dir());
     if (kind == EvaluationKind::trace) {
       auto* acquisition = dynamic_cast<BallAcquisition*>(task.get());
@@ -127,8 +128,8 @@ ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& pro
     progress << "warning: no Fig. 5 plot: " << e.what() << std::endl;
     fig5.clear();
   }
-  const ReportFiles files = write_report(
-      dir.root, progress, paper_report(plan, evaluations, log.lines(), results, fig5));
+  const ReportFiles files =
+      write_report(dir.root, progress, paper_report(plan, evaluations, log.lines(), results, fig5));
   progress << "reproduce: finished; report: " << files.markdown.string() << std::endl;
   return {dir.root, files.markdown};
 }

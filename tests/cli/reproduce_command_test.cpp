@@ -86,8 +86,8 @@ TEST_F(ReproduceCommand, RunsEndToEndKilledOrCutResumesToTheSameReport) {
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_EQ(f.out, "report: " + (dir_ / "whole/report.md").string() + "\n");
   for (const char* needle :
-       {"layer 1/6 'gait_A'", "layer 6/6 'acquisition_C'", "evaluations 1-4/", "ball acquisition on gait B",
-        "(traced)", "reproduce: finished; report: "}) {
+       {"layer 1/6 'gait_A'", "layer 6/6 'acquisition_C'", "evaluations 1-4/",
+        "ball acquisition on gait B", "(traced)", "reproduce: finished; report: "}) {
     EXPECT_NE(f.err.find(needle), std::string::npos) << needle << "\n" << f.err;
   }
   const auto report = nlohmann::json::parse(read(dir_ / "whole/report.json"));
@@ -215,7 +215,7 @@ TEST(ReproducePlan, TheShippedPlansReadAndTheFullOneHasThePapersSizes) {
   const ReproducePlan full = read_reproduce_plan(full_plan_path(), std::nullopt, std::nullopt);
   EXPECT_EQ(full.stack.filename(), "paper.yaml");
   EXPECT_EQ(full.sizes.repeats * full.sizes.repeat_trials, 500);  // gait A's Table III entry
-  EXPECT_EQ(full.sizes.curve_trials, 100);                         // Fig. 5's evaluations
+  EXPECT_EQ(full.sizes.curve_trials, 100);                        // Fig. 5's evaluations
   EXPECT_EQ(full.sizes.table_trials, 100);
   EXPECT_EQ(full.sizes.cross_trials, 100);
   ASSERT_EQ(full.experiment.layers.size(), 6u);
