@@ -161,6 +161,16 @@ TEST_F(ReproduceCommand, RunsEndToEndKilledOrCutResumesToTheSameReport) {
   EXPECT_NE(cut.err.find(std::to_string(planned - 3) + " finished earlier"), std::string::npos)
       << cut.err;
 
+  // A resumed reproduction keeps its plan.
+  std::string changed = read(plan_);
+  changed.replace(changed.find("repeat_trials: 2"), 16, "repeat_trials: 3");
+  const auto other = write("changed.yaml", changed).string();
+  const auto refused = run_program(
+      {"reproduce", "--plan", other, "--out", (dir_ / "cut").string(), "--resume"},
+      (dir_ / "log-changed").string());
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("evaluations.repeat_trials"), std::string::npos) << refused.err;
+
   for (const std::string out : {"killed", "cut"}) {
     for (const std::string file :
          {"report.json", "evaluations.jsonl", "reproduce-plan.json", "manifest.json",
