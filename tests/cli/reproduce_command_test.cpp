@@ -37,7 +37,7 @@ layers:
     final_trials: 1
   - name: acquisition
     uses: [gait]
-    task: {name: ball_acquisition, time_limit_s: 20, perception: )" +
+    task: {name: ball_acquisition, time_limit_s: 12, perception: )" +
          configs("perception.yaml") + R"(}
     space_file: )" +
          configs("acquisition-space.yaml") + R"(
