@@ -165,9 +165,9 @@ TEST_F(ReproduceCommand, RunsEndToEndKilledOrCutResumesToTheSameReport) {
   std::string changed = read(plan_);
   changed.replace(changed.find("repeat_trials: 2"), 16, "repeat_trials: 3");
   const auto other = write("changed.yaml", changed).string();
-  const auto refused = run_program(
-      {"reproduce", "--plan", other, "--out", (dir_ / "cut").string(), "--resume"},
-      (dir_ / "log-changed").string());
+  const auto refused =
+      run_program({"reproduce", "--plan", other, "--out", (dir_ / "cut").string(), "--resume"},
+                  (dir_ / "log-changed").string());
   EXPECT_EQ(refused.status, 2) << refused.err;
   EXPECT_NE(refused.err.find("evaluations.repeat_trials"), std::string::npos) << refused.err;
 
