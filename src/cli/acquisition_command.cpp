@@ -8,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -107,17 +106,9 @@ void evaluate(const EvaluateOptions& o) {
   if (o.trace) {
     // Trials are numbered across the whole run (evaluation j holds trials 12 j ...), so a trace
     // of several evaluations names each trial once.
-    int first_trial = 0;
-    for (std::size_t j = 0; j < jobs.size(); ++j) {
-      std::istringstream lines(task.traces().take(jobs[j].seed.value()));
-      for (std::string line; std::getline(lines, line);) {
-        if (line.empty()) continue;
-        nlohmann::ordered_json frame = nlohmann::ordered_json::parse(line);
-        frame["trial"] = first_trial + frame["trial"].get<int>();
-        trace_out << frame.dump() << '\n';
-      }
-      first_trial += jobs[j].trials;
-    }
+    int next_trial = 0;
+    for (const EvalJob& job : jobs)
+      trace_out << task.traces().take_numbered(job.seed.value(), next_trial);
     trace_out.close();
     if (!trace_out) throw std::runtime_error("could not write " + trace_tmp.string());
     std::filesystem::rename(trace_tmp, *o.trace);

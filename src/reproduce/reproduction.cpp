@@ -112,7 +112,8 @@ ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& pro
   const auto write_traces = [&](const Task& task, const std::vector<Seed>& seeds) {
     const auto& acquisition = dynamic_cast<const BallAcquisition&>(task);
     std::string text;
-    for (const Seed& s : seeds) text += acquisition.traces().take(s.value());
+    int next_trial = 0;
+    for (const Seed& s : seeds) text += acquisition.traces().take_numbered(s.value(), next_trial);
     const std::string relative = "layers/" + acquisition_layer_name("A") + "/traces.jsonl";
     write_file_atomically(dir.root / relative, text);
     return relative;

@@ -1,5 +1,9 @@
 #include "tasks/ball_acquisition.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <sstream>
 #include <utility>
 
 #include "core/errors.hpp"
@@ -44,6 +48,22 @@ std::string AcquisitionTraceStore::take(std::uint64_t seed) {
   std::string s = std::move(it->second);
   by_seed_.erase(it);
   return s;
+}
+
+std::string AcquisitionTraceStore::take_numbered(std::uint64_t seed, int& next_trial) {
+  std::istringstream lines(take(seed));
+  std::string out;
+  int last = -1;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty()) continue;
+    nlohmann::ordered_json frame = nlohmann::ordered_json::parse(line);
+    const int trial = frame["trial"].get<int>();
+    last = std::max(last, trial);
+    frame["trial"] = next_trial + trial;
+    out += frame.dump() + "\n";
+  }
+  next_trial += last + 1;
+  return out;
 }
 
 BallAcquisition::BallAcquisition(ParameterSpace space, BallAcquisitionSettings settings)

@@ -54,6 +54,10 @@ class AcquisitionTraceStore {
  public:
   void put(std::uint64_t seed, std::string lines);
   std::string take(std::uint64_t seed);  // "" if none
+  // take(seed) with the trials numbered on from next_trial (an evaluation's trace numbers its
+  // own trials from 0), which then moves past the last: several evaluations' traces joined this
+  // way name every trial once.
+  std::string take_numbered(std::uint64_t seed, int& next_trial);
 
  private:
   std::mutex mutex_;

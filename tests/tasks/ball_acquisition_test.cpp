@@ -91,5 +91,19 @@ TEST(BallAcquisition, ASpaceWithoutTheFiveParametersIsRefused) {
       InputError);
 }
 
+TEST(AcquisitionTraceStore, TakeNumberedNumbersTheTrialsOnAcrossEvaluations) {
+  AcquisitionTraceStore store;
+  store.put(7, "{\"t\":0,\"trial\":0}\n{\"t\":1,\"trial\":1}\n{\"t\":2,\"trial\":1}\n");
+  store.put(9, "{\"t\":0,\"trial\":0}\n");
+  int next = 0;
+  EXPECT_EQ(store.take_numbered(7, next),
+            "{\"t\":0,\"trial\":0}\n{\"t\":1,\"trial\":1}\n{\"t\":2,\"trial\":1}\n");
+  EXPECT_EQ(next, 2);
+  EXPECT_EQ(store.take_numbered(9, next), "{\"t\":0,\"trial\":2}\n");
+  EXPECT_EQ(next, 3);
+  EXPECT_EQ(store.take_numbered(9, next), "");  // taken once
+  EXPECT_EQ(next, 3);
+}
+
 }  // namespace
 }  // namespace laylearn
