@@ -16,6 +16,7 @@ ball:
   # One pixel of diameter is worth about D^2 / (2 f r) = 62 mm at 1 m, 250 mm at 2 m.
   size_noise_sd_px: 0.5      # blob-diameter error before rounding (segmentation edge jitter)
   pixel_quantisation: true   # diameter rounded to whole pixels, centre to pixel centres
+  image_edge_clipping: true  # a ball overflowing the 208 x 160 frame is measured by the part in it
   bearing_noise_sd_deg: 1.0  # direction error of the blob centre, each image axis
   miss_probability: 0.02     # a visible ball is missed in a frame
   min_diameter_px: 4         # smaller blobs are rejected: the ball is seen up to 4.03 m

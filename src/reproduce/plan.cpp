@@ -87,7 +87,11 @@ ReproducePlan read_reproduce_plan(const fs::path& file, std::optional<std::uint6
                     "'" + plan.stack.string() + "', which does not exist");
   }
   // Each gait's pair is read from the file anew, so the six layers share no YAML tree (a task
-  // node is written in place when a lower result is handed over).
+  // node is written in place when a lower result is handed over). The three gait layers come
+  // first, then the three acquisition layers: any bottom-up order gives the same results (a
+  // layer's seed comes from its name), and this one has every gait, which no ball or
+  // perception setting touches, learned before the first acquisition trial.
+  std::vector<Layer> acquisitions;
   for (const std::string& g : kReproduceGaits) {
     Experiment pair = read_experiment(StackRequest{plan.stack, {}, seed, robots, false});
     check_paper_stack(pair);
@@ -99,8 +103,9 @@ ReproducePlan read_reproduce_plan(const fs::path& file, std::optional<std::uint6
     acq.name = acq.config.layer = acquisition_layer_name(g);
     acq.uses[0].layer = gait.name;
     plan.experiment.layers.push_back(gait);
-    plan.experiment.layers.push_back(acq);
+    acquisitions.push_back(acq);
   }
+  for (const Layer& acq : acquisitions) plan.experiment.layers.push_back(acq);
   return plan;
 }
 

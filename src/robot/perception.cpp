@@ -1,5 +1,6 @@
 #include "robot/perception.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -18,6 +19,31 @@ std::array<double, 3> vec3(const mjtNum* p) { return {p[0], p[1], p[2]}; }
 double to_pixel_centre(double u) { return std::floor(u) + 0.5; }
 
 }  // namespace
+
+ImageBlob clip_blob_to_image(double u, double v, double diameter, int width_px, int height_px) {
+  const double r = 0.5 * diameter, half_w = 0.5 * width_px, half_h = 0.5 * height_px;
+  // The disc's widest chord inside the band |y| <= half_h lies at the row nearest its centre
+  // (and likewise for columns), so these are the exact extents of disc and image together.
+  const double off_v = std::max(0.0, std::abs(v) - half_h), off_u = std::max(0.0, std::abs(u) - half_w);
+  ImageBlob b;
+  if (off_v >= r || off_u >= r) {
+    b.empty = true;
+    return b;
+  }
+  const double reach_u = std::sqrt(r * r - off_v * off_v), reach_v = std::sqrt(r * r - off_u * off_u);
+  const double u0 = std::max(u - reach_u, -half_w), u1 = std::min(u + reach_u, half_w);
+  const double v0 = std::max(v - reach_v, -half_h), v1 = std::min(v + reach_v, half_h);
+  if (u1 <= u0 || v1 <= v0) {
+    b.empty = true;
+    return b;
+  }
+  b.u = 0.5 * (u0 + u1);
+  b.v = 0.5 * (v0 + v1);
+  b.diameter = std::max(u1 - u0, v1 - v0);
+  b.cut = off_u > 0 || off_v > 0 || u - r < -half_w || u + r > half_w || v - r < -half_h ||
+          v + r > half_h;
+  return b;
+}
 
 const char* to_string(Visibility v) {
   switch (v) {
@@ -154,12 +180,25 @@ BallPercept BallPerception::observe(const mjData* data) {
     double v = focal_px_ * pc[2] / pc[0] + rng_->normal(0, sd_px);
     double diameter = 2.0 * focal_px_ * std::tan(std::asin(radius_m_ / dist)) +
                       rng_->normal(0, noise_.size_noise_sd_px);
+    bool cut = false, empty = false;
+    if (noise_.image_edge_clipping) {
+      const ImageBlob blob =
+          clip_blob_to_image(u, v, diameter, camera_.width_px, camera_.height_px);
+      // The centre's noise can carry a ball at the very edge out of the image altogether.
+      empty = blob.empty;
+      u = blob.u;
+      v = blob.v;
+      diameter = blob.diameter;
+      cut = blob.cut;
+    }
     if (noise_.pixel_quantisation) {
       u = to_pixel_centre(u);
       v = to_pixel_centre(v);
       diameter = std::round(diameter);
     }
-    if (diameter < noise_.min_diameter_px) {
+    if (empty) {
+      last_visibility_ = Visibility::outside_fov;
+    } else if (diameter < noise_.min_diameter_px) {
       last_visibility_ = Visibility::too_far;  // the blob measured too small to be accepted
     } else {
       const double est = radius_m_ / std::sin(std::atan(diameter / (2.0 * focal_px_)));
@@ -178,6 +217,7 @@ BallPercept BallPerception::observe(const mjData* data) {
       out.image_azimuth_deg = std::atan2(u, focal_px_) * kDeg;
       out.image_elevation_deg = std::atan2(v, focal_px_) * kDeg;
       out.diameter_px = diameter;
+      out.at_image_edge = cut;
       out.camera_distance_mm = est * 1000.0;
       last_ = out;
       return out;

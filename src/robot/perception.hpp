@@ -4,7 +4,8 @@
 // is at least min_diameter_px (which sets the range), nothing lies between the camera and the
 // ball (mj_ray, the camera's own body excluded) and the detector does not miss it by chance.
 // Distance is estimated from the apparent diameter as a colour-blob detector would, direction
-// from the blob centre; both carry noise and pixel quantisation (docs/field-and-perception.md).
+// from the blob centre; both carry noise and pixel quantisation, and a ball that overflows the
+// image is measured by the part inside it (docs/field-and-perception.md).
 // The result is expressed as the paper's layer-2 inputs: BallAngle and BallDistance.
 #pragma once
 
@@ -51,6 +52,7 @@ struct BallPercept {
   double image_azimuth_deg = 0;
   double image_elevation_deg = 0;
   double diameter_px = 0;         // measured blob diameter (0 when not seen)
+  bool at_image_edge = false;     // the blob was cut by the image edge (seen only)
   double camera_distance_mm = 0;  // distance camera -> ball centre estimated from the diameter
   // The head joints' sensed positions when the frame was exposed (set by whoever reads the
   // joints with the frame, as OPEN-R delivers them). A correction made from this frame's image
@@ -58,6 +60,18 @@ struct BallPercept {
   bool exposure_head_known = false;
   double exposure_tilt_deg = 0, exposure_pan_deg = 0, exposure_nod_deg = 0;
 };
+
+// The colour blob of a disc of centre (u, v) and diameter d (px, image centre at 0, + left and
+// + up) in a width x height image: the bounding box of the part of the disc inside the image.
+// Its centre is the box's, its diameter the larger side of the box (a disc cut on one side
+// only keeps its full extent the other way). `cut` when an image edge crossed the disc; `empty`
+// when no part of the disc is in the image.
+struct ImageBlob {
+  double u = 0, v = 0, diameter = 0;
+  bool cut = false;
+  bool empty = false;
+};
+ImageBlob clip_blob_to_image(double u, double v, double diameter, int width_px, int height_px);
 
 // Why a ball was not seen in a frame, for tests and logs.
 enum class Visibility { visible, behind, outside_fov, too_far, occluded, missed };

@@ -45,12 +45,13 @@ CameraSpec read_camera(const ConfigNode& n) {
 }
 
 PerceptionNoise read_ball(const ConfigNode& n) {
-  n.check_keys({"size_noise_sd_px", "pixel_quantisation", "bearing_noise_sd_deg",
+  n.check_keys({"size_noise_sd_px", "pixel_quantisation", "image_edge_clipping", "bearing_noise_sd_deg",
                 "miss_probability", "min_diameter_px", "persist_frames", "reference_point_mm"});
   PerceptionNoise b;
   b.size_noise_sd_px =
       read_in(n, "size_noise_sd_px", b.size_noise_sd_px, 0, 50, "a standard deviation (px)");
   b.pixel_quantisation = n.get_bool("pixel_quantisation", b.pixel_quantisation);
+  b.image_edge_clipping = n.get_bool("image_edge_clipping", b.image_edge_clipping);
   b.bearing_noise_sd_deg = read_in(n, "bearing_noise_sd_deg", b.bearing_noise_sd_deg, 0, 45,
                                    "a standard deviation (deg)");
   b.miss_probability = read_in(n, "miss_probability", b.miss_probability, 0, 1, "a probability");

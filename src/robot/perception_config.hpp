@@ -33,6 +33,10 @@ struct CameraSpec {
 struct PerceptionNoise {
   double size_noise_sd_px = 0.5;      // sd of the measured blob diameter, before quantisation
   bool pixel_quantisation = true;     // diameter and centre rounded to whole pixels
+  // The blob is the part of the ball's disc inside the image: its bounding box, cut by the
+  // image edges, gives the centre and (its larger side) the diameter. Off: the whole disc is
+  // measured however far it overflows the frame.
+  bool image_edge_clipping = true;
   double bearing_noise_sd_deg = 1.0;  // sd of the ball centre's direction, each image axis
   double miss_probability = 0.02;     // a visible ball is missed in a frame (segmentation failure)
   double min_diameter_px = 4.0;       // smaller blobs are rejected: sets the range (4.03 m)

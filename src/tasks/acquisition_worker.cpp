@@ -28,7 +28,8 @@ nlohmann::ordered_json trace_line(double t, int trial, const Robot& robot,
       {"tilt_deg", r1(h.tilt_deg)}, {"pan_deg", r1(h.pan_deg)}, {"nod_deg", r1(h.nod_deg)}};
   j["percept"] = {{"seen", s.seen},
                   {"angle_deg", r1(s.valid ? s.ball.angle_deg : 0)},
-                  {"distance_mm", r1(s.valid ? s.ball.distance_mm : 0)}};
+                  {"distance_mm", r1(s.valid ? s.ball.distance_mm : 0)},
+                  {"at_image_edge", s.seen && s.at_image_edge}};
   j["state"] = state_name(b.state());
   j["events"] = nlohmann::ordered_json::array();
   for (const char* e : events) j["events"].push_back(e);
@@ -139,6 +140,7 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
       o.detail["time_to_attempt_s"] = std::round(attempt_t * 1000) / 1000;
       o.detail["attempt_percept_distance_mm"] = r1(behaviour.attempt_percept().ball.distance_mm);
       o.detail["attempt_percept_angle_deg"] = r1(behaviour.attempt_percept().ball.angle_deg);
+      o.detail["attempt_percept_at_image_edge"] = behaviour.attempt_percept().at_image_edge;
       o.detail["attempt_true_distance_mm"] = r1(behaviour.attempt_truth().distance_mm);
       o.detail["attempt_true_angle_deg"] = r1(behaviour.attempt_truth().angle_deg);
       o.detail["sensed_tilt_deg"] = r1(behaviour.sensed_tilt_deg());

@@ -229,8 +229,10 @@ TEST(ReproducePlan, TheShippedPlansReadAndTheFullOneHasThePapersSizes) {
   EXPECT_EQ(full.sizes.table_trials, 100);
   EXPECT_EQ(full.sizes.cross_trials, 100);
   ASSERT_EQ(full.experiment.layers.size(), 6u);
-  EXPECT_EQ(full.experiment.layers[1].name, "acquisition_A");
-  EXPECT_EQ(full.experiment.layers[1].uses[0].layer, "gait_A");
+  // The gaits first (no acquisition setting can touch them), then the acquisition layers.
+  EXPECT_EQ(full.experiment.layers[2].name, "gait_C");
+  EXPECT_EQ(full.experiment.layers[3].name, "acquisition_A");
+  EXPECT_EQ(full.experiment.layers[3].uses[0].layer, "gait_A");
   EXPECT_EQ(full.experiment.layers[5].uses[0].layer, "gait_C");
   const ReproducePlan quick = read_reproduce_plan(quick_plan_path(), 7, 1);
   EXPECT_EQ(quick.stack.filename(), "paper-quick.yaml");

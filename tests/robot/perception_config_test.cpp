@@ -36,6 +36,8 @@ TEST(PerceptionConfig, ShippedFileHoldsTheDocumentedDefaults) {
   EXPECT_EQ(c.camera.latency_ms, d.camera.latency_ms);
   EXPECT_EQ(c.ball.size_noise_sd_px, d.ball.size_noise_sd_px);
   EXPECT_EQ(c.ball.pixel_quantisation, d.ball.pixel_quantisation);
+  EXPECT_TRUE(c.ball.image_edge_clipping);
+  EXPECT_EQ(c.ball.image_edge_clipping, d.ball.image_edge_clipping);
   EXPECT_EQ(c.ball.bearing_noise_sd_deg, d.ball.bearing_noise_sd_deg);
   EXPECT_EQ(c.ball.miss_probability, d.ball.miss_probability);
   EXPECT_EQ(c.ball.min_diameter_px, d.ball.min_diameter_px);

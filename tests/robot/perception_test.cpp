@@ -68,6 +68,7 @@ TEST(Perception, BallAheadIsSeenWithTheStatedNoise) {
       const auto truth = p.true_ball(s.d.get());
       const BallPercept out = p.observe(s.d.get());
       ASSERT_TRUE(out.seen) << dist_m << " m: " << to_string(p.last_visibility());
+      EXPECT_FALSE(out.at_image_edge) << dist_m;  // a centred ball of at most 33 px fits
       cam_err.push_back(out.camera_distance_mm - true_cam_mm);
       dist_err.push_back(out.ball.distance_mm - truth.distance_mm);
       angle_err.push_back(out.ball.angle_deg - truth.angle_deg);
@@ -277,6 +278,109 @@ TEST(Perception, SameSeedGivesTheSamePercepts) {
   };
   EXPECT_EQ(run(9), run(9));
   EXPECT_NE(run(9), run(10));
+}
+
+// The blob of a disc cut by the 208 x 160 image, worked by hand (image centre at 0, edges at
+// u = +-104 and v = +-80).
+TEST(Perception, ABallCutByTheImageEdgeIsMeasuredByThePartInside) {
+  // Inside: unchanged.
+  ImageBlob b = clip_blob_to_image(10, -20, 100, 208, 160);
+  EXPECT_FALSE(b.cut);
+  EXPECT_DOUBLE_EQ(b.u, 10);
+  EXPECT_DOUBLE_EQ(b.v, -20);
+  EXPECT_DOUBLE_EQ(b.diameter, 100);
+  // Cut by the top edge: v spans 30..80 instead of 30..90; the width keeps the diameter.
+  b = clip_blob_to_image(0, 60, 60, 208, 160);
+  EXPECT_TRUE(b.cut);
+  EXPECT_DOUBLE_EQ(b.u, 0);
+  EXPECT_DOUBLE_EQ(b.v, 55);
+  EXPECT_DOUBLE_EQ(b.diameter, 60);
+  // Cut on both axes (a disc of 300 px over the whole frame): the frame's width, centred.
+  b = clip_blob_to_image(0, 0, 300, 208, 160);
+  EXPECT_TRUE(b.cut);
+  EXPECT_DOUBLE_EQ(b.u, 0);
+  EXPECT_DOUBLE_EQ(b.v, 0);
+  EXPECT_DOUBLE_EQ(b.diameter, 208);
+  // Centre 16 px beyond the right edge, radius 20: a sliver u 100..104, v -12..12.
+  b = clip_blob_to_image(120, 0, 40, 208, 160);
+  EXPECT_TRUE(b.cut);
+  EXPECT_FALSE(b.empty);
+  EXPECT_DOUBLE_EQ(b.u, 102);
+  EXPECT_DOUBLE_EQ(b.v, 0);
+  EXPECT_DOUBLE_EQ(b.diameter, 24);
+  // Wholly outside.
+  EXPECT_TRUE(clip_blob_to_image(130, 0, 40, 208, 160).empty);
+  EXPECT_TRUE(clip_blob_to_image(0, -101, 40, 208, 160).empty);
+}
+
+// A ball 60 mm in front of the camera fills the frame: its disc would be 376 px wide, the blob
+// is the whole 208 px image, so the detector reads r / sin(atan(208 / 2f)) = r / sin(28.45 deg)
+// = 88 mm. Without the edge model the full disc would be measured and the distance come out
+// right, which no camera can do.
+TEST(Perception, ABallThatOverflowsTheImageReadsFartherThanItIs) {
+  test::RigScene s;
+  s.pose(0, 0, 0.15, 0.0, -30.0);
+  const mjtNum* c = s.d->site_xpos + 3 * s.rig.site_id;
+  const mjtNum* R = s.d->site_xmat + 9 * s.rig.site_id;
+  s.ball_at(c[0] + 0.06 * R[0], c[1] + 0.06 * R[3], c[2] + 0.06 * R[6]);
+  const auto pc = s.ball_in_camera();
+  ASSERT_NEAR(std::sqrt(pc[0] * pc[0] + pc[1] * pc[1] + pc[2] * pc[2]), 0.06, 1e-9);
+  PerceptionNoise noise = no_misses();
+  noise.size_noise_sd_px = 0;
+  noise.bearing_noise_sd_deg = 0;
+  Rng rng(Seed(5));
+  BallPerception clipped(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
+  const BallPercept out = clipped.observe(s.d.get());
+  ASSERT_TRUE(out.seen) << to_string(clipped.last_visibility());
+  EXPECT_TRUE(out.at_image_edge);
+  EXPECT_EQ(out.diameter_px, 208);
+  EXPECT_NEAR(out.camera_distance_mm, 42.0 / std::sin(28.45 / kDeg), 0.1);
+  EXPECT_NEAR(out.camera_distance_mm, 88.1, 0.1);
+  noise.image_edge_clipping = false;
+  BallPerception whole(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
+  const BallPercept all = whole.observe(s.d.get());
+  ASSERT_TRUE(all.seen);
+  EXPECT_FALSE(all.at_image_edge);
+  EXPECT_NEAR(all.diameter_px, 2 * CameraSpec{}.focal_px() * std::tan(std::asin(0.7)), 0.5);
+  EXPECT_NEAR(all.camera_distance_mm, 60.0, 0.5);
+}
+
+// Half over the bottom edge at 0.5 m: the width still spans the whole disc, so the distance
+// stays right, but the centre is the visible half's, biased up into the image.
+TEST(Perception, ABallHalfOverTheEdgeKeepsItsDistanceButItsCentreMoves) {
+  test::RigScene s;
+  s.pose(-1.0, 0.2, 0.15, 0.0);
+  const auto c = s.body_point(0, 0);
+  s.ball_at(c[0] + 0.5, c[1]);
+  s.look_at_ball();
+  // Nod the camera up until the ball's centre sits 4 px inside the bottom edge.
+  const double f = CameraSpec{}.focal_px();
+  for (int i = 0; i < 20; ++i) {
+    const auto p = s.ball_in_camera();
+    const double v = f * p[2] / p[0];
+    s.head(s.d->qpos[s.tilt] * kDeg, s.d->qpos[s.pan] * kDeg,
+           s.d->qpos[s.nod] * kDeg + std::atan((v + 76.0) / f) * kDeg);
+  }
+  const auto p = s.ball_in_camera();
+  ASSERT_NEAR(f * p[2] / p[0], -76.0, 0.5);
+  PerceptionNoise noise = no_misses();
+  noise.size_noise_sd_px = 0;
+  noise.bearing_noise_sd_deg = 0;
+  Rng rng(Seed(5));
+  BallPerception bp(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
+  const auto truth = bp.true_ball(s.d.get());
+  const BallPercept out = bp.observe(s.d.get());
+  ASSERT_TRUE(out.seen);
+  EXPECT_TRUE(out.at_image_edge);
+  const double d_px = 2 * f * std::tan(std::asin(0.042 / std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2])));
+  EXPECT_NEAR(out.diameter_px, d_px, 1.0);  // the full width
+  // The visible part spans v = -80 .. -76 + d/2, so its centre is (d/2 - 4) / 2 above -78.
+  EXPECT_NEAR(out.image_elevation_deg, std::atan((-156.0 + 0.5 * d_px) / 2 / f) * kDeg, 0.4);
+  EXPECT_NEAR(out.camera_distance_mm, 1000 * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), 12.0);
+  // The direction points above the ball: on the ground that is a few mm farther out (the ray
+  // runs about 17 deg down and turns 1.8 deg up).
+  EXPECT_GT(out.ball.distance_mm, truth.distance_mm);
+  EXPECT_LT(out.ball.distance_mm, truth.distance_mm + 15.0);
 }
 
 }  // namespace
