@@ -58,8 +58,9 @@ class TraversalWorker final : public Worker {
     double next_sample = t0;
     const double target_x = s_.lane_x_mm, target_y = direction * s_.landmark_y_mm;
     const auto progress = [&](double y) { return direction * y; };
+    const double start_progress = progress(robot_.torso_pose().y_mm);
     double t_start = -1, t_end = -1, true_start = -1, true_end = -1;
-    bool fell = false, timed_out = false, turning = turn_first, unstable = false;
+    bool fell = false, timed_out = false, turning = turn_first, unstable = false, arrived = false;
     const int warnings0 = robot_.warnings();
     double covered = 0;
     const double limit = s_.time_limit_s;
@@ -85,7 +86,10 @@ class TraversalWorker final : public Worker {
           walk_->command({1.0, std::clamp(err / s_.steer_gain_deg, -1.0, 1.0), 0.0});
         }
         // Done once past the turnaround line beyond the timed stretch.
-        if (t_end >= 0 && p_est >= s_.turnaround_mm) break;
+        if (t_end >= 0 && p_est >= s_.turnaround_mm) {
+          arrived = true;
+          break;
+        }
       }
       if (t >= limit + (t_end >= 0 ? 5.0 : 0.0)) {
         timed_out = t_end < 0;
@@ -111,11 +115,16 @@ class TraversalWorker final : public Worker {
                 {"timed_out", timed_out},
                 {"unstable", unstable},
                 {"timed_mm", finished ? length : covered},
-                {"clamped_targets", walk_->report().clamped_targets}};
+                {"clamped_targets", walk_->report().clamped_targets},
+                // Where the robot truly began, along its direction (mm; the start line is at
+                // -timed_half_mm, the put-down point at -turnaround_mm).
+                {"start_progress_mm", std::round(start_progress * 10) / 10}};
     if (finished) o.detail["timed_s"] = t_end - t_start;
-    if (true_end >= 0) o.detail["true_speed_mm_s"] = length / (true_end - true_start);
-    if (fell || unstable) {
-      // Picked up and put down at the start of the next traversal, facing its far landmark.
+    if (true_end > true_start) o.detail["true_speed_mm_s"] = length / (true_end - true_start);
+    if (!arrived) {
+      // Fallen, unstable or out of time short of the turnaround line: picked up and put down at
+      // the start of the next traversal, facing its far landmark. (Left where it stopped, a
+      // robot that never left the start would begin the way back already past both lines.)
       const double next = -direction;
       robot_.reset(s_.lane_x_mm, -next * s_.turnaround_mm, next > 0 ? 90 : -90,
                    walk_->stance(default_stance()), kBallParkX, kBallParkY);

@@ -41,12 +41,31 @@ TEST(GaitTraversal, AGaitThatCannotWalkScoresTheDistanceCoveredOverTheLimit) {
   const auto t = task("{name: gait_traversal, time_limit_s: 4}");
   Policy p = gait_space().initial();
   p[static_cast<Eigen::Index>(*gait_space().index_of("locus_length"))] = 0.0;  // steps in place
-  const auto out = t->make_worker()->evaluate(p, 1, Seed(1), nullptr);
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_TRUE(out[0].detail["timed_out"].get<bool>());
-  EXPECT_LT(out[0].value, 20.0);
-  EXPECT_GE(out[0].value, 0.0);
-  EXPECT_NEAR(out[0].value, out[0].detail["timed_mm"].get<double>() / 4.0, 1e-9);
+  const auto out = t->make_worker()->evaluate(p, 3, Seed(1), nullptr);
+  ASSERT_EQ(out.size(), 3u);
+  for (const TrialOutcome& o : out) {
+    EXPECT_TRUE(o.detail["timed_out"].get<bool>());
+    EXPECT_LT(o.value, 20.0);
+    EXPECT_GE(o.value, 0.0);
+    EXPECT_NEAR(o.value, o.detail["timed_mm"].get<double>() / 4.0, 1e-9);
+    EXPECT_FALSE(o.detail.contains("true_speed_mm_s"));
+  }
+}
+
+// Every traversal starts behind its own start line, also one that follows a time-out: the
+// robot is put back at the start. (Left where it stood, mid-field after 5 s of the initial gait,
+// the way back would begin inside the timed stretch, or past both lines if it never left the
+// start, and be timed far faster than the gait walks.)
+TEST(GaitTraversal, ATraversalAfterATimeOutStartsBehindItsStartLine) {
+  const auto t = task("{name: gait_traversal, time_limit_s: 5}");
+  const auto out = t->make_worker()->evaluate(gait_space().initial(), 3, Seed(2), nullptr);
+  ASSERT_EQ(out.size(), 3u);
+  for (const TrialOutcome& o : out) {
+    EXPECT_TRUE(o.detail["timed_out"].get<bool>());  // 5 s is too short for 1900 mm
+    EXPECT_LT(o.detail["start_progress_mm"].get<double>(), -800.0);
+    EXPECT_NEAR(o.detail["start_progress_mm"].get<double>(), -1100.0, 100.0);
+    EXPECT_LT(o.value, 300.0);
+  }
 }
 
 TEST(GaitTraversal, RefusesBadSettings) {
