@@ -147,12 +147,23 @@ Visibility BallPerception::visibility(const mjData* data) const {
   const auto pc = to_camera(data, ball);
   const double dist = std::sqrt(pc[0] * pc[0] + pc[1] * pc[1] + pc[2] * pc[2]);
   if (pc[0] <= 0 || dist <= radius_m_) return Visibility::behind;
-  const double half_h = std::tan(0.5 * camera_.fov_horizontal_deg / kDeg);
-  const double half_v = std::tan(0.5 * camera_.fov_vertical_deg / kDeg);
-  if (std::abs(pc[1] / pc[0]) > half_h || std::abs(pc[2] / pc[0]) > half_v)
-    return Visibility::outside_fov;
   const double diameter_px = 2.0 * focal_px_ * std::tan(std::asin(radius_m_ / dist));
-  if (diameter_px < noise_.min_diameter_px) return Visibility::too_far;
+  if (noise_.image_edge_clipping) {
+    // Seen while part of the disc is in the frame (a detector sees the pixels it has), and
+    // that part makes a blob big enough to be accepted.
+    const ImageBlob blob = clip_blob_to_image(focal_px_ * pc[1] / pc[0], focal_px_ * pc[2] / pc[0],
+                                              diameter_px, camera_.width_px, camera_.height_px);
+    if (blob.empty) return Visibility::outside_fov;
+    if (blob.diameter < noise_.min_diameter_px) {
+      return diameter_px < noise_.min_diameter_px ? Visibility::too_far : Visibility::outside_fov;
+    }
+  } else {
+    const double half_h = std::tan(0.5 * camera_.fov_horizontal_deg / kDeg);
+    const double half_v = std::tan(0.5 * camera_.fov_vertical_deg / kDeg);
+    if (std::abs(pc[1] / pc[0]) > half_h || std::abs(pc[2] / pc[0]) > half_v)
+      return Visibility::outside_fov;
+    if (diameter_px < noise_.min_diameter_px) return Visibility::too_far;
+  }
   const mjtNum* c = data->site_xpos + 3 * rig_.site_id;
   const mjtNum from[3] = {c[0], c[1], c[2]};
   const mjtNum dir[3] = {(ball[0] - c[0]) / dist, (ball[1] - c[1]) / dist, (ball[2] - c[2]) / dist};

@@ -383,5 +383,38 @@ TEST(Perception, ABallHalfOverTheEdgeKeepsItsDistanceButItsCentreMoves) {
   EXPECT_LT(out.ball.distance_mm, truth.distance_mm + 15.0);
 }
 
+// The ball counts as seen while part of its disc is in the frame: its centre 10 px below the
+// bottom edge at 0.3 m (a 53 px disc), the upper part shows as a blob 49 px wide whose centre is
+// inside the image, so the head can follow it down. Without the edge model the rule is the
+// centre's, and it is not seen.
+TEST(Perception, ABallWhoseCentreHasLeftTheFrameIsSeenByItsVisiblePart) {
+  test::RigScene s;
+  s.pose(0, 0, 0.15, 0.0);
+  const double f = CameraSpec{}.focal_px();
+  const double cx = 0.3, cz = -0.3 * 90.0 / f;  // v = f z / x = -90 px
+  const mjtNum* c = s.d->site_xpos + 3 * s.rig.site_id;
+  const mjtNum* R = s.d->site_xmat + 9 * s.rig.site_id;
+  s.ball_at(c[0] + R[0] * cx + R[2] * cz, c[1] + R[3] * cx + R[5] * cz, c[2] + R[6] * cx + R[8] * cz);
+  const auto pc = s.ball_in_camera();
+  ASSERT_NEAR(f * pc[2] / pc[0], -90.0, 1e-6);
+  PerceptionNoise noise = no_misses();
+  noise.size_noise_sd_px = 0;
+  noise.bearing_noise_sd_deg = 0;
+  Rng rng(Seed(5));
+  BallPerception clipped(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
+  EXPECT_EQ(clipped.visibility(s.d.get()), Visibility::visible);
+  const BallPercept out = clipped.observe(s.d.get());
+  ASSERT_TRUE(out.seen) << to_string(clipped.last_visibility());
+  EXPECT_TRUE(out.at_image_edge);
+  const double d_px = 2 * f * std::tan(std::asin(0.042 / std::sqrt(cx * cx + cz * cz)));
+  EXPECT_NEAR(out.diameter_px, 2 * std::sqrt(0.25 * d_px * d_px - 100.0), 1.0);  // chord 10 px in
+  EXPECT_LT(out.image_elevation_deg, 0.0);
+  EXPECT_GT(out.image_elevation_deg, -std::atan(80.0 / f) * 180 / std::numbers::pi);
+  EXPECT_GT(out.camera_distance_mm, 1000 * std::sqrt(cx * cx + cz * cz));  // narrower: farther
+  noise.image_edge_clipping = false;
+  BallPerception centre_rule(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
+  EXPECT_EQ(centre_rule.visibility(s.d.get()), Visibility::outside_fov);
+}
+
 }  // namespace
 }  // namespace laylearn
