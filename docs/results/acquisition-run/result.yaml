@@ -1,16 +1,16 @@
 policy:
-  slowdown_dist: 239.60721600419282
-  slowdown_factor: 0.6703976913843327
-  capture_angle: 7.393237817192631
-  capture_dist: 121.54669724054153
-  turn_cutoff: 79.70778299294312
+  slowdown_dist: 218.3822497293352
+  slowdown_factor: 0.7834432794274685
+  capture_angle: 8.518496692631286
+  capture_dist: 74.09029866938026
+  turn_cutoff: 80.08865247988474
 task: "ball_acquisition"
 layer: "acquisition"
 learner: "policy_gradient"
-score: 0.7
+score: 0.27
 score_unit: "success rate"
 final_trials: 100
 iterations: 10
 trials: 1060
-robot_seconds: 33288.999999979846
+robot_seconds: 37767.24799996669
 seed: 1
