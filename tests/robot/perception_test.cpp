@@ -32,6 +32,14 @@ PerceptionNoise no_misses() {
   return n;
 }
 
+// No misses and no size or bearing noise: only the pixel rounding is left.
+PerceptionNoise noise_free() {
+  PerceptionNoise n = no_misses();
+  n.size_noise_sd_px = 0;
+  n.bearing_noise_sd_deg = 0;
+  return n;
+}
+
 // The distance error the model predicts (docs/field-and-perception.md): one pixel of diameter
 // is worth D^2 / (2 f r) at distance D; the pixel error is the size noise and the rounding.
 double predicted_distance_sd_mm(double d_mm, const CameraSpec& cam, const PerceptionNoise& n) {
@@ -216,9 +224,7 @@ TEST(Perception, MissesAVisibleBallAtTheConfiguredRate) {
 // stays right while the robot moves; then the percept becomes invalid.
 TEST(Perception, EstimatePersistsAFewFramesAfterTheBallIsLost) {
   test::RigScene s;
-  PerceptionNoise noise = no_misses();
-  noise.size_noise_sd_px = 0;
-  noise.bearing_noise_sd_deg = 0;
+  PerceptionNoise noise = noise_free();
   noise.persist_frames = 4;
   Rng rng(Seed(5));
   BallPerception p(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
@@ -325,9 +331,7 @@ TEST(Perception, ABallThatOverflowsTheImageReadsFartherThanItIs) {
   s.ball_at(c[0] + 0.06 * R[0], c[1] + 0.06 * R[3], c[2] + 0.06 * R[6]);
   const auto pc = s.ball_in_camera();
   ASSERT_NEAR(std::sqrt(pc[0] * pc[0] + pc[1] * pc[1] + pc[2] * pc[2]), 0.06, 1e-9);
-  PerceptionNoise noise = no_misses();
-  noise.size_noise_sd_px = 0;
-  noise.bearing_noise_sd_deg = 0;
+  PerceptionNoise noise = noise_free();
   Rng rng(Seed(5));
   BallPerception clipped(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
   const BallPercept out = clipped.observe(s.d.get());
@@ -363,9 +367,7 @@ TEST(Perception, ABallHalfOverTheEdgeKeepsItsDistanceButItsCentreMoves) {
   }
   const auto p = s.ball_in_camera();
   ASSERT_NEAR(f * p[2] / p[0], -76.0, 0.5);
-  PerceptionNoise noise = no_misses();
-  noise.size_noise_sd_px = 0;
-  noise.bearing_noise_sd_deg = 0;
+  PerceptionNoise noise = noise_free();
   Rng rng(Seed(5));
   BallPerception bp(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
   const auto truth = bp.true_ball(s.d.get());
@@ -377,8 +379,8 @@ TEST(Perception, ABallHalfOverTheEdgeKeepsItsDistanceButItsCentreMoves) {
   // The visible part spans v = -80 .. -76 + d/2, so its centre is (d/2 - 4) / 2 above -78.
   EXPECT_NEAR(out.image_elevation_deg, std::atan((-156.0 + 0.5 * d_px) / 2 / f) * kDeg, 0.4);
   EXPECT_NEAR(out.camera_distance_mm, 1000 * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), 12.0);
-  // The direction points above the ball: on the ground that is a few mm farther out (the ray
-  // runs about 17 deg down and turns 1.8 deg up).
+  // The direction points above the ball: on the ground that is a little farther out (the ray
+  // runs down to the ball and the blob centre turns it up by about 1.8 deg).
   EXPECT_GT(out.ball.distance_mm, truth.distance_mm);
   EXPECT_LT(out.ball.distance_mm, truth.distance_mm + 15.0);
 }
@@ -397,9 +399,7 @@ TEST(Perception, ABallWhoseCentreHasLeftTheFrameIsSeenByItsVisiblePart) {
   s.ball_at(c[0] + R[0] * cx + R[2] * cz, c[1] + R[3] * cx + R[5] * cz, c[2] + R[6] * cx + R[8] * cz);
   const auto pc = s.ball_in_camera();
   ASSERT_NEAR(f * pc[2] / pc[0], -90.0, 1e-6);
-  PerceptionNoise noise = no_misses();
-  noise.size_noise_sd_px = 0;
-  noise.bearing_noise_sd_deg = 0;
+  PerceptionNoise noise = noise_free();
   Rng rng(Seed(5));
   BallPerception clipped(s.m.get(), s.rig, s.ball, CameraSpec{}, noise, rng);
   EXPECT_EQ(clipped.visibility(s.d.get()), Visibility::visible);
