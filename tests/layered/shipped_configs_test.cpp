@@ -2,6 +2,7 @@
 // experiments are data, and this keeps them from going stale.
 #include <gtest/gtest.h>
 
+#include "layered/comparison_plan.hpp"
 #include "layered/experiment.hpp"
 #include "layered/learn_config.hpp"
 #include "learn/registry.hpp"
@@ -37,6 +38,44 @@ TEST(ShippedConfig, TheGaitConfigIsThePapersLayerOne) {
   EXPECT_EQ(learner->ask().size(), 15u);  // t = 15
   EXPECT_EQ(learner->settings()["step_size"], 2.0);
 }
+
+// The learner settings shipped for `laylearn compare --learners-config` fit their layer: every
+// learner of the registry can be planned on it, and every batch learner asks the layer's t
+// policies per iteration (Kohl & Stone's 15 on the gait, Fidelman & Stone's 8 on acquisition),
+// so one iteration is the same batch for the robots whatever the learner.
+struct ShippedLearners {
+  std::string name, config, learners_config;
+  std::int64_t budget;
+  int batch;
+};
+void PrintTo(const ShippedLearners& s, std::ostream* os) { *os << s.config << " with " << s.learners_config; }
+
+class ShippedLearnersConfig : public ::testing::TestWithParam<ShippedLearners> {};
+
+TEST_P(ShippedLearnersConfig, PlansEveryLearnerWithTheLayersBatch) {
+  const std::string dir = std::string(LAYLEARN_SOURCE_DIR) + "/configs/";
+  CompareRequest r;
+  r.config = dir + GetParam().config;
+  r.learners = learner_names();
+  r.seeds = 3;
+  r.budget_trials = GetParam().budget;
+  r.learners_config = dir + GetParam().learners_config;
+  const ComparePlan plan = make_compare_plan(r);
+  ASSERT_EQ(plan.learners.size(), learner_names().size());
+  for (std::size_t i = 0; i < plan.learners.size(); ++i) {
+    const nlohmann::json& s = plan.learner_settings[i];
+    if (plan.learners[i] == "nelder_mead") continue;  // its steps ask 1 to n + 1 policies
+    ASSERT_TRUE(s.contains("policies_per_iteration")) << plan.learners[i];
+    EXPECT_EQ(s["policies_per_iteration"], GetParam().batch) << plan.learners[i];
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Configs, ShippedLearnersConfig,
+    ::testing::Values(ShippedLearners{"Gait", "gait.yaml", "learners-gait.yaml", 1035, 15},
+                      ShippedLearners{"Acquisition", "acquisition-initial-gait.yaml",
+                                      "learners-acquisition.yaml", 768, 8}),
+    [](const ::testing::TestParamInfo<ShippedLearners>& p) { return p.param.name; });
 
 // The paper's stack (and its demonstration budget) pass the stack's up-front validation: every
 // layer's task and learner built, the acquisition task handed a gait-layer result.
