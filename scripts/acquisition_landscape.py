@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""Measures ball-acquisition policies around a point, one parameter changed at a time.
+
+Usage: scripts/acquisition_landscape.py OUT --gait FILE [--trials N] [--seed K] [--robots R]
+                                        [--laylearn BIN] [--point "SD SF CA CD TC"]...
+
+Each point is a policy (slowdown_dist mm, slowdown_factor, capture_angle deg, capture_dist mm,
+turn_cutoff deg). For each, writes OUT/<name>.yaml, runs
+`laylearn acquisition evaluate --policy OUT/<name>.yaml --gait FILE --trials N --seed K --json
+--trials-out OUT/<name>.jsonl` (every point meets the same seed, so the same first placement),
+and keeps its summary as OUT/<name>.json. A point whose summary and trial file are already
+there is not run again, so an interrupted sweep continues where it stopped. Prints a Markdown
+table (success with its Wilson interval, attempts, success per attempt, time-outs, falls, the
+median true ball distance at the attempt) and saves it as OUT/landscape.md.
+
+Without --point, the points of docs/results/acquisition.md ("The landscape around the initial
+policy") are measured: the initial policy of Table III, capture_dist from 100 to 150 mm, at
+capture_dist 130 mm slowdown_factor, turn_cutoff and capture_angle in turn, and a few pairs.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+DEFAULT_POINTS = [
+    "200 0.8 15 110 90",  # the initial policy (Table III)
+    "200 0.8 15 100 90", "200 0.8 15 120 90", "200 0.8 15 130 90", "200 0.8 15 140 90",
+    "200 0.8 15 150 90",  # capture_dist
+    "200 0.6 15 130 90", "200 1.0 15 130 90",  # slowdown_factor at capture_dist 130
+    "200 0.8 15 130 70", "200 0.8 15 130 110", "200 1.0 15 130 70",  # turn_cutoff
+    "200 0.8 30 130 90", "200 0.8 45 130 90", "200 0.8 60 130 90", "200 0.8 45 110 90",  # capture_angle
+    "200 0.6 30 130 90", "200 0.8 30 130 70",  # two changes together
+]
+NAMES = ["slowdown_dist", "slowdown_factor", "capture_angle", "capture_dist", "turn_cutoff"]
+
+
+def fail(message, status=2):
+    print(f"acquisition_landscape: {message}", file=sys.stderr)
+    sys.exit(status)
+
+
+def point_name(values):
+    return "sd{}-sf{}-ca{}-cd{}-tc{}".format(*values)
+
+
+def parse_point(text):
+    values = text.split()
+    if len(values) != 5:
+        fail(f"--point: expected 5 numbers (SD SF CA CD TC), found '{text}'")
+    for v in values:
+        try:
+            float(v)
+        except ValueError:
+            fail(f"--point: expected numbers, found '{v}' in '{text}'")
+    return values
+
+
+def done(out, name):
+    try:
+        with open(os.path.join(out, name + ".json")) as f:
+            summary = json.load(f)
+        with open(os.path.join(out, name + ".jsonl")) as f:
+            lines = sum(1 for line in f if line.strip())
+        return lines == summary["trials"]
+    except (OSError, ValueError, KeyError):
+        return False
+
+
+def measure(args, values):
+    name = point_name(values)
+    policy = os.path.join(args.out, name + ".yaml")
+    with open(policy, "w") as f:
+        f.write("policy:\n" + "".join(f"  {n}: {v}\n" for n, v in zip(NAMES, values)))
+    summary = os.path.join(args.out, name + ".json")
+    cmd = [args.laylearn, "acquisition", "evaluate", "--policy", policy, "--gait", args.gait,
+           "--trials", str(args.trials), "--seed", str(args.seed), "--robots", str(args.robots),
+           "--json", "--trials-out", os.path.join(args.out, name + ".jsonl")]
+    print(f"acquisition_landscape: {name}: {args.trials} trials", file=sys.stderr, flush=True)
+    result = subprocess.run(cmd, stdout=subprocess.PIPE)
+    if result.returncode != 0:
+        fail(f"{' '.join(cmd)} failed with status {result.returncode}", result.returncode)
+    tmp = summary + ".tmp"
+    with open(tmp, "wb") as f:
+        f.write(result.stdout)
+    os.replace(tmp, summary)
+
+
+def row(out, values):
+    name = point_name(values)
+    with open(os.path.join(out, name + ".json")) as f:
+        s = json.load(f)
+    with open(os.path.join(out, name + ".jsonl")) as f:
+        trials = [json.loads(line) for line in f if line.strip()]
+    attempts = [t for t in trials if t["attempted"]]
+    hits = sum(t["success"] for t in attempts)
+    dists = sorted(t["attempt_true_distance_mm"] for t in attempts)
+    median = f"{dists[len(dists) // 2]:.0f}" if dists else "-"
+    per_attempt = f"{100 * hits / len(attempts):.0f}%" if attempts else "-"
+    lo, hi = s["ci95"]
+    return (f"| {' | '.join(values)} | {s['successes']}/{s['trials']} = "
+            f"{100 * s['success_rate']:.1f}% | [{100 * lo:.1f}, {100 * hi:.1f}] | {len(attempts)} | "
+            f"{per_attempt} | {sum(t['timed_out'] for t in trials)} | {sum(t['fell'] for t in trials)} | "
+            f"{median} | {s['robot_seconds']:.0f} |")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("out")
+    p.add_argument("--gait", required=True)
+    p.add_argument("--trials", type=int, default=120)
+    p.add_argument("--seed", type=int, default=11)
+    p.add_argument("--robots", type=int, default=1)
+    p.add_argument("--laylearn", default="build/release/src/cli/laylearn")
+    p.add_argument("--point", action="append", default=None)
+    args = p.parse_args()
+    if args.trials < 1:
+        fail(f"--trials: expected a whole number >= 1, found {args.trials}")
+    if not os.path.isfile(args.gait):
+        fail(f"--gait: no such file '{args.gait}'")
+    points = [parse_point(t) for t in (args.point or DEFAULT_POINTS)]
+    os.makedirs(args.out, exist_ok=True)
+    for values in points:
+        if not done(args.out, point_name(values)):
+            measure(args, values)
+    header = ("| slowdown_dist | slowdown_factor | capture_angle | capture_dist | turn_cutoff | success | "
+              "95% Wilson | attempts | success per attempt | time-outs | falls | "
+              "median true distance at attempt (mm) | robot s |\n" + "|---" * 13 + "|\n")
+    table = header + "\n".join(row(args.out, v) for v in points) + "\n"
+    tmp = os.path.join(args.out, "landscape.md.tmp")
+    with open(tmp, "w") as f:
+        f.write(table)
+    os.replace(tmp, os.path.join(args.out, "landscape.md"))
+    print(table, end="")
+
+
+if __name__ == "__main__":
+    main()
