@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.187740735877473
+  front_locus_x: 0.4836297303143384
+  front_locus_y: 1.3914053113384357
+  rear_locus_height: 2.7198173856802077
+  rear_locus_x: 0.006073644454662297
+  rear_locus_y: -1.8284311263220738
+  locus_length: 5.734252876933212
+  skew_multiplier: 0.5992822057125938
+  front_body_height: 13
+  rear_body_height: 10.318580823817957
+  locus_time: 0.25
+  ground_fraction: 0.4945593536488677
+task: "gait_traversal"
+layer: "gait"
+learner: "bayes_opt"
+score: 451.30325626032976
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 14745.087999999441
+seed: 1

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.6636444265648753
+  front_locus_x: 0.7156654030778613
+  front_locus_y: 1.9253146317608252
+  rear_locus_height: 2.128293386222168
+  rear_locus_x: 0.4464393508493365
+  rear_locus_y: -1.5224490111417799
+  locus_length: 6.587384255598949
+  skew_multiplier: 0.3970507137316629
+  front_body_height: 13
+  rear_body_height: 11.277638571865559
+  locus_time: 0.25
+  ground_fraction: 0.5249613972388073
+task: "gait_traversal"
+layer: "gait"
+learner: "bayes_opt"
+score: 504.5485510780776
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 16022.351999999226
+seed: 2

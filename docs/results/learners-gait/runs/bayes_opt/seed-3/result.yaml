@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.6011361615533164
+  front_locus_x: 0.949000984294019
+  front_locus_y: 1.5257859581852138
+  rear_locus_height: 2.1501015946998603
+  rear_locus_x: -0.15415032324001654
+  rear_locus_y: -4.347544317994373
+  locus_length: 4.887379349776002
+  skew_multiplier: 0.42536592137916507
+  front_body_height: 13
+  rear_body_height: 11.675856981384374
+  locus_time: 0.25
+  ground_fraction: 0.45545285369532446
+task: "gait_traversal"
+layer: "gait"
+learner: "bayes_opt"
+score: 411.6714403149929
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 17024.280000000028
+seed: 3

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.4019381038772045
+  front_locus_x: 1.1390797398766874
+  front_locus_y: 2.3956780063521115
+  rear_locus_height: 1.1878231570411824
+  rear_locus_x: 0.27999605580616466
+  rear_locus_y: -1.272300967569333
+  locus_length: 8.494459640016133
+  skew_multiplier: 0.6669723563688499
+  front_body_height: 12.838089362603833
+  rear_body_height: 10.471328868614936
+  locus_time: 0.394178121989626
+  ground_fraction: 0.4630941799492654
+task: "gait_traversal"
+layer: "gait"
+learner: "cmaes"
+score: 452.1003027684729
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 13002.14400000077
+seed: 1

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.2006159779799077
+  front_locus_x: 0.34408430179185495
+  front_locus_y: 1.9408501820179669
+  rear_locus_height: 2.3259076810237507
+  rear_locus_x: -0.32335215847489995
+  rear_locus_y: -2.7937798252664368
+  locus_length: 8.742092461582416
+  skew_multiplier: 0.4375458458113949
+  front_body_height: 12.884601123102367
+  rear_body_height: 11.617933197409707
+  locus_time: 0.4234634511507464
+  ground_fraction: 0.5013456844062162
+task: "gait_traversal"
+layer: "gait"
+learner: "cmaes"
+score: 415.5285589521063
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 12631.972000000615
+seed: 2

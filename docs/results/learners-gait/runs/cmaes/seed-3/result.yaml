@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.790919359486303
+  front_locus_x: 0.20778153867874363
+  front_locus_y: 2.651808143218575
+  rear_locus_height: 3.748408619867679
+  rear_locus_x: 2.5048617518371508
+  rear_locus_y: -1.6704573460413101
+  locus_length: 7.316528531073757
+  skew_multiplier: 0.6393918830336224
+  front_body_height: 11.543349667632812
+  rear_body_height: 12.987939113995134
+  locus_time: 0.34823207343246326
+  ground_fraction: 0.46482277775633574
+task: "gait_traversal"
+layer: "gait"
+learner: "cmaes"
+score: 403.91933940567344
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 13587.840000000466
+seed: 3

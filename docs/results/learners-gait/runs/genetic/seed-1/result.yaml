@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.8441300557596978
+  front_locus_x: 1.6792241981435458
+  front_locus_y: 2.2846945627449955
+  rear_locus_height: 1.1305822924727356
+  rear_locus_x: -0.05777840574902432
+  rear_locus_y: -1.658571327325937
+  locus_length: 8.12547665319476
+  skew_multiplier: 0.49324280204976184
+  front_body_height: 11.366975015328668
+  rear_body_height: 10.806258905617195
+  locus_time: 0.45317389878990666
+  ground_fraction: 0.4525894209222505
+task: "gait_traversal"
+layer: "gait"
+learner: "genetic"
+score: 381.33018543403375
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 13504.860000000735
+seed: 1

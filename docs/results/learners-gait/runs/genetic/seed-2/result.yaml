@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.1972782754994933
+  front_locus_x: 0.958587146425508
+  front_locus_y: 2.1630910722543755
+  rear_locus_height: 1.2292276508103712
+  rear_locus_x: -0.1332704262766047
+  rear_locus_y: -2
+  locus_length: 6.650223679253525
+  skew_multiplier: 0.5105641869103164
+  front_body_height: 11.365661749502033
+  rear_body_height: 11.638512871807155
+  locus_time: 0.4549448449026501
+  ground_fraction: 0.39838071639501693
+task: "gait_traversal"
+layer: "gait"
+learner: "genetic"
+score: 315.0599546194008
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 13026.780000000395
+seed: 2

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.0494042955489467
+  front_locus_x: 0.49658395596543464
+  front_locus_y: 1.1124995239131146
+  rear_locus_height: 2.7014320637036935
+  rear_locus_x: -0.2964846476218377
+  rear_locus_y: -2.662648473532886
+  locus_length: 6.33257955981044
+  skew_multiplier: 0.6604449248762091
+  front_body_height: 11.732244935233755
+  rear_body_height: 11.855085096801108
+  locus_time: 0.46580758542572676
+  ground_fraction: 0.42658684790578616
+task: "gait_traversal"
+layer: "gait"
+learner: "genetic"
+score: 308.8730706332565
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 13935.224000001142
+seed: 3

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2
+  front_locus_x: 0.85
+  front_locus_y: 2
+  rear_locus_height: 2.35
+  rear_locus_x: 0.3500000000000001
+  rear_locus_y: -2.7
+  locus_length: 8.099999999999998
+  skew_multiplier: 0.35000000000000003
+  front_body_height: 12.399999999999999
+  rear_body_height: 10.250000000000002
+  locus_time: 0.3719999999999999
+  ground_fraction: 0.45
+task: "gait_traversal"
+layer: "gait"
+learner: "hill_climb"
+score: 451.12408963928664
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11670.68400000002
+seed: 1

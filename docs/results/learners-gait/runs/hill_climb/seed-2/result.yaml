@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.65
+  front_locus_x: -0.19999999999999996
+  front_locus_y: 0.9499999999999998
+  rear_locus_height: 0.5
+  rear_locus_x: -0.35
+  rear_locus_y: -2.35
+  locus_length: 7.049999999999999
+  skew_multiplier: 0.45
+  front_body_height: 12.049999999999999
+  rear_body_height: 11.3
+  locus_time: 0.33999999999999986
+  ground_fraction: 0.5
+task: "gait_traversal"
+layer: "gait"
+learner: "hill_climb"
+score: 413.2092040879395
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11265.02799999972
+seed: 2

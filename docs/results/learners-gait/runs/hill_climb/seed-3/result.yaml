@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.65
+  front_locus_x: -0.5499999999999999
+  front_locus_y: 1.65
+  rear_locus_height: 2.35
+  rear_locus_x: 0.34999999999999987
+  rear_locus_y: -5
+  locus_length: 9.149999999999997
+  skew_multiplier: 0.6000000000000001
+  front_body_height: 13
+  rear_body_height: 12
+  locus_time: 0.41999999999999993
+  ground_fraction: 0.45
+task: "gait_traversal"
+layer: "gait"
+learner: "hill_climb"
+score: 452.0609109212161
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11379.892000000029
+seed: 3

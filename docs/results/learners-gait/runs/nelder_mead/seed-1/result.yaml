@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.535532342835619
+  front_locus_x: 0.6901800771518712
+  front_locus_y: 1.8198691949653467
+  rear_locus_height: 2.413472628381408
+  rear_locus_x: 0.44339840879016995
+  rear_locus_y: -2.015820074203998
+  locus_length: 6.475436235710942
+  skew_multiplier: 0.5626087506684865
+  front_body_height: 11.245058885352552
+  rear_body_height: 11.9326773578036
+  locus_time: 0.46309986757788835
+  ground_fraction: 0.48917920119859915
+task: "gait_traversal"
+layer: "gait"
+learner: "nelder_mead"
+score: 283.9940675871685
+score_unit: "mm/s"
+final_trials: 30
+iterations: 164
+trials: 1065
+robot_seconds: 12716.832000000146
+seed: 1

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.810260237807252
+  front_locus_x: 0.75431813305272
+  front_locus_y: 2.047095868799416
+  rear_locus_height: 3.1089378762802213
+  rear_locus_x: -0.10160997260303549
+  rear_locus_y: -1.91614757975221
+  locus_length: 6.4523431048916775
+  skew_multiplier: 0.47135961474406574
+  front_body_height: 11.121931817847791
+  rear_body_height: 12.098402972260907
+  locus_time: 0.46238794954411255
+  ground_fraction: 0.45911016030374036
+task: "gait_traversal"
+layer: "gait"
+learner: "nelder_mead"
+score: 302.7449300474543
+score_unit: "mm/s"
+final_trials: 30
+iterations: 166
+trials: 1062
+robot_seconds: 12771.07200000025
+seed: 2

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.064201103422702
+  front_locus_x: 0.46418264654752084
+  front_locus_y: 1.9233464816016275
+  rear_locus_height: 2.4029863122745208
+  rear_locus_x: 0.067490320414475
+  rear_locus_y: -2.2927927728915174
+  locus_length: 6.351675592936321
+  skew_multiplier: 0.5397663712955426
+  front_body_height: 10.857207205794673
+  rear_body_height: 12.179525974613277
+  locus_time: 0.4929386466087984
+  ground_fraction: 0.4769796893155044
+task: "gait_traversal"
+layer: "gait"
+learner: "nelder_mead"
+score: 264.80198291657257
+score_unit: "mm/s"
+final_trials: 30
+iterations: 151
+trials: 1062
+robot_seconds: 13371.396000000905
+seed: 3

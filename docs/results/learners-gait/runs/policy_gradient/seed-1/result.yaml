@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.4512084970766166
+  front_locus_x: 2.058991514080901
+  front_locus_y: 2.388371401642972
+  rear_locus_height: 2.705582300273995
+  rear_locus_x: -0.2032953523663484
+  rear_locus_y: -2.1893605055453085
+  locus_length: 7.617496166309482
+  skew_multiplier: 0.42077474035292184
+  front_body_height: 11.601178274070614
+  rear_body_height: 10.423659136438753
+  locus_time: 0.5028452920330921
+  ground_fraction: 0.3786847084381907
+task: "gait_traversal"
+layer: "gait"
+learner: "policy_gradient"
+score: 365.64615418478326
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 12934.672000000875
+seed: 1

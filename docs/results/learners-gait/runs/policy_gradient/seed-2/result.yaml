@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.812729050111205
+  front_locus_x: 0.7271703940810268
+  front_locus_y: 2.0444262768359347
+  rear_locus_height: 1.3318027986059466
+  rear_locus_x: 0.1344534920332045
+  rear_locus_y: -3.3460644016675523
+  locus_length: 8.309161694018428
+  skew_multiplier: 0.4794162597679834
+  front_body_height: 12.594737795020801
+  rear_body_height: 10.291465134885028
+  locus_time: 0.42992279867618965
+  ground_fraction: 0.3972863997912076
+task: "gait_traversal"
+layer: "gait"
+learner: "policy_gradient"
+score: 375.8844284112345
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11031.752000000039
+seed: 2

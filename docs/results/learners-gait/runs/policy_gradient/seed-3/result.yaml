@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.7899283239172923
+  front_locus_x: 1.2055904917919344
+  front_locus_y: 2.224368074361658
+  rear_locus_height: 2.822744476404719
+  rear_locus_x: 0.6862208104641991
+  rear_locus_y: -3.459507442006392
+  locus_length: 7.913377968018969
+  skew_multiplier: 0.46085518890876137
+  front_body_height: 12.14397246916046
+  rear_body_height: 11.999277654345557
+  locus_time: 0.412703222895595
+  ground_fraction: 0.515973433235942
+task: "gait_traversal"
+layer: "gait"
+learner: "policy_gradient"
+score: 388.78724668552684
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11950.188000000311
+seed: 3

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.7439578045752753
+  front_locus_x: 2.3216786760308876
+  front_locus_y: 0.9183265338732038
+  rear_locus_height: 1.1023193431240113
+  rear_locus_x: 0.744379656194329
+  rear_locus_y: -0.2535636421457834
+  locus_length: 8.181606810561734
+  skew_multiplier: 1.2481594689784603
+  front_body_height: 12.79949961000534
+  rear_body_height: 11.85433785476472
+  locus_time: 0.46866703309862
+  ground_fraction: 0.44263191609369873
+task: "gait_traversal"
+layer: "gait"
+learner: "random_search"
+score: 340.53612067878004
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 23009.639999999523
+seed: 1

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.5710237392849857
+  front_locus_x: 0.494844696135579
+  front_locus_y: 1.6362170807612708
+  rear_locus_height: 3.9582651742295774
+  rear_locus_x: -0.33508427180124034
+  rear_locus_y: 0.1701807945704461
+  locus_length: 6.538182808758668
+  skew_multiplier: 0.4450543383996057
+  front_body_height: 12.418134160104051
+  rear_body_height: 11.089633132479074
+  locus_time: 0.4091955840803755
+  ground_fraction: 0.4614795982365183
+task: "gait_traversal"
+layer: "gait"
+learner: "random_search"
+score: 237.98637017385244
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 22687.511999998642
+seed: 2

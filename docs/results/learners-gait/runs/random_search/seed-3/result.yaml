@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.2663284734586
+  front_locus_x: 1.5136583066579927
+  front_locus_y: 2.360009001963001
+  rear_locus_height: 2.3768689239899348
+  rear_locus_x: -1.6592338644644467
+  rear_locus_y: -0.47201806717437833
+  locus_length: 8.367593551341043
+  skew_multiplier: 0.15778603935473412
+  front_body_height: 12.237525033624117
+  rear_body_height: 10.582287356446756
+  locus_time: 0.35039678947215025
+  ground_fraction: 0.4841749405052243
+task: "gait_traversal"
+layer: "gait"
+learner: "random_search"
+score: 347.94293348766377
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 22161.21600000018
+seed: 3
