@@ -76,7 +76,20 @@ void evaluate(const EvaluateOptions& o) {
     done += n;
   }
   ThreadEvaluator evaluator(task, o.robots);
-  const std::vector<EvalResult> results = evaluator.evaluate(jobs, nullptr);
+  // Progress on stderr, a line as each evaluation of 12 finishes (in the order they finish).
+  std::vector<int> finished_trials(jobs.size(), 0);
+  std::size_t evaluations_done = 0;
+  long trials_done = 0, captures_so_far = 0;
+  const JobTrialCallback progress = [&](std::size_t job, int, const TrialOutcome& t) {
+    ++trials_done;
+    captures_so_far += t.value > 0.5;
+    if (++finished_trials[job] == jobs[job].trials) {
+      ++evaluations_done;
+      std::cerr << "evaluation " << evaluations_done << "/" << jobs.size() << ": " << trials_done
+                << "/" << o.trials << " trials, " << captures_so_far << " captures" << std::endl;
+    }
+  };
+  const std::vector<EvalResult> results = evaluator.evaluate(jobs, progress);
 
   long successes = 0, near = 0, near_ok = 0;
   double robot_seconds = 0;

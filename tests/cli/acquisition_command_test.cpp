@@ -43,6 +43,14 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
   EXPECT_EQ(j["near_wall"]["trials"].get<int>() + j["open_field"]["trials"].get<int>(), 14);
   EXPECT_EQ(j["near_wall"]["successes"].get<int>() + j["open_field"]["successes"].get<int>(), k);
   EXPECT_GT(j["robot_seconds"].get<double>(), 14.0);
+  // Progress on stderr: a line per finished evaluation, the last one with every trial and the
+  // summary's captures.
+  for (const auto* r : {&one, &two}) {
+    EXPECT_NE(r->err.find("evaluation 1/2: "), std::string::npos) << r->err;
+    EXPECT_NE(r->err.find("evaluation 2/2: 14/14 trials, " + std::to_string(k) + " captures"),
+              std::string::npos)
+        << r->err;
+  }
   // The trace: one line per camera frame, every line with the agreed fields, trials numbered
   // 0..13 across the two evaluations, and one success event per success.
   const std::string trace = read(dir_ / "t1.jsonl");
