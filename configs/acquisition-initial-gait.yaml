@@ -1,6 +1,7 @@
 # Layer 2 as configs/acquisition.yaml, walking on the hand-tuned initial gait instead of the
-# learned one: the setting of the learner comparison in docs/results/learners.md (the initial
-# policy succeeds about 21% of the time here, so learning has room).
+# learned one: the setting of the earlier acquisition comparison in docs/results/learners.md (under
+# the earlier camera model the initial policy succeeded about 21% here; now 38%,
+# docs/results/acquisition.md).
 #   laylearn compare configs/acquisition-initial-gait.yaml --learners policy_gradient,bayes_opt \
 #       --seeds 5 --budget-trials 768 --curve-trials 24 --final-trials 100 \
 #       --learners-config configs/learners-acquisition.yaml --out runs/compare-acquisition
