@@ -163,8 +163,8 @@ def walk_traversal(gait, trial_seed, k):
     the space's units: cm for the loci, s for the period) from one landmark to the other, timing
     the walk from the moment the robot crosses the start landmark's line to the moment it
     crosses the finish's; then turn to face the way back (the next trial walks back). Return
-    (seconds, detail). The learner's value is speed: the distance between the landmarks (mm)
-    divided by the seconds. Report a fall or a lost landmark in detail, e.g. {"fell": True}."""
+    (seconds, detail). The learner's value is speed: the timed distance between the two lines
+    (task.timed_distance_mm) divided by the seconds. Report a fall or a lost landmark in detail, e.g. {"fell": True}."""
     raise NotImplementedError("walk_traversal: the physical robot's code goes here")
 
 
@@ -180,9 +180,11 @@ def acquisition_trial(policy, gait, trial_seed, k):
 
 
 def gait_traversal(settings, names):
-    distance_mm = float(settings.get("distance_mm", 0) or 0)
-    if distance_mm <= 0:
-        raise BadRequest("the gait task needs the landmarks' distance (task.distance_mm)")
+    # The timed stretch between the two lines, as laylearn's gait_traversal task names it
+    # (configs/gait.yaml; 1600 mm when the config leaves it out).
+    distance_mm = float(settings.get("timed_distance_mm", 1600))
+    if not distance_mm > 0:
+        raise BadRequest(f"task.timed_distance_mm must be > 0, not {distance_mm}")
 
     def trial(policy, trial_seed, k):
         seconds, detail = walk_traversal(dict(zip(names, policy)), trial_seed, k)

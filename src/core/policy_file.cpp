@@ -45,6 +45,25 @@ Policy read_policy_file(const std::string& path, const ParameterSpace& space) {
   return space.policy_from_config(root.at("policy"));
 }
 
+PolicySetting read_policy_setting(const ConfigNode& setting, const std::filesystem::path& config_dir) {
+  if (setting.is_map()) return {setting, ""};
+  if (!setting.is_scalar()) {
+    setting.fail("a policy file's path or the policy inline, a map {parameter: value}");
+  }
+  std::filesystem::path file = setting.as_string();
+  if (file.is_relative()) file = config_dir / file;
+  if (!std::filesystem::is_regular_file(file)) {
+    setting.fail("an existing policy file (relative to " + config_dir.string() +
+                     " or absolute) or the policy inline, a map {parameter: value}",
+                 "'" + file.string() + "', which does not exist");
+  }
+  const ConfigNode root = ConfigNode::load_file(file.string());
+  root.expect_map();
+  const ConfigNode policy = root.at("policy");
+  policy.expect_map();
+  return {policy, file.string()};
+}
+
 std::string format_policy_file(const ParameterSpace& space, const Policy& policy,
                                const std::vector<PolicyFileField>& info) {
   if (static_cast<std::size_t>(policy.size()) != space.size()) {

@@ -32,4 +32,9 @@ GaitParams read_gait_file(const std::string& path) {
   return GaitParams::from_policy(space, read_policy_file(path, space));
 }
 
+GaitParams gait_from_config(const ConfigNode& policy) {
+  const ParameterSpace& space = gait_space();
+  return GaitParams::from_policy(space, space.policy_from_config(policy));
+}
+
 }  // namespace laylearn

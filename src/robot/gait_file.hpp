@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/config_node.hpp"
 #include "core/parameter_space.hpp"
 #include "robot/gait_params.hpp"
 
@@ -18,5 +19,7 @@ const ParameterSpace& gait_space();
 // Reads a gait file; a missing or unknown parameter or a value outside the gait space's bounds
 // is an InputError naming the file and key.
 GaitParams read_gait_file(const std::string& path);
+// The same check for a gait given inline, a map {parameter: value} (a policy file's `policy`).
+GaitParams gait_from_config(const ConfigNode& policy);
 
 }  // namespace laylearn

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "core/policy_file.hpp"
 #include "robot/gait_file.hpp"
 #include "tasks/acquisition_worker.hpp"
 
@@ -88,14 +89,10 @@ BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
                                                        const std::filesystem::path& config_dir) {
   node.check_keys({"name", "gait", "mode", "time_limit_s", "near_wall_mm", "perception"});
   BallAcquisitionSettings s;
-  const ConfigNode gait = node.at("gait");
-  const std::filesystem::path gait_path = resolve(config_dir, gait.as_string());
-  if (!std::filesystem::is_regular_file(gait_path)) {
-    gait.fail("an existing gait file (relative to " + config_dir.string() + " or absolute)",
-              "'" + gait_path.string() + "', which does not exist");
-  }
-  s.gait_file = gait_path.string();
-  s.gait = read_gait_file(s.gait_file);
+  // A gait file or the gait inline (the path-free form for robots on other machines).
+  const PolicySetting gait = read_policy_setting(node.at("gait"), config_dir);
+  s.gait_file = gait.file;
+  s.gait = gait_from_config(gait.policy);
   if (auto m = node.get("mode")) {
     const std::string v = m->as_string();
     if (v == "continuous") {

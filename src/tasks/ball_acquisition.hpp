@@ -30,7 +30,7 @@ enum class AcquisitionMode {
 };
 
 struct BallAcquisitionSettings {
-  std::string gait_file;  // for logs; `gait` holds its values
+  std::string gait_file;  // the gait file read (empty when the gait is inline); `gait` holds its values
   GaitParams gait;
   AcquisitionMode mode = AcquisitionMode::continuous;
   // A trial that has not reached a capture attempt after this much robot time is a failure.
@@ -87,7 +87,8 @@ class BallAcquisition final : public Task {
   std::shared_ptr<AcquisitionTraceStore> traces_;
 };
 
-// The task node's settings: gait (required; relative to config_dir or absolute), mode,
+// The task node's settings: gait (required: a gait file, relative to config_dir or absolute, or
+// the gait inline as {parameter: value}), mode,
 // time_limit_s, near_wall_mm, perception (a perception config file, relative to config_dir).
 // Unknown keys, bad values, a missing or bad gait or perception file are InputErrors.
 BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,

@@ -1,6 +1,7 @@
 #include "tasks/shifted_quadratic.hpp"
 
 #include "core/format.hpp"
+#include "core/policy_file.hpp"
 
 namespace laylearn {
 
@@ -30,18 +31,16 @@ std::unique_ptr<Task> make_shifted_quadratic(const ConfigNode& node, const Param
   shift.expect_map();
   shift.check_keys(space.names());
   if (shift.keys().empty()) shift.fail("a map {parameter: lower-layer parameter}", "an empty map");
-  std::filesystem::path lower = node.at("lower").as_string();
-  if (lower.is_relative()) lower = config_dir / lower;
-  const ConfigNode lower_file = ConfigNode::load_file(lower.string());
-  lower_file.expect_map();
-  const ConfigNode lower_policy = lower_file.at("policy");
-  lower_policy.expect_map();
+  // A policy file or the lower policy inline (core/policy_file.hpp).
+  const PolicySetting lower = read_policy_setting(node.at("lower"), config_dir);
+  const ConfigNode& lower_policy = lower.policy;
+  const std::string lower_source = lower.file.empty() ? "inline" : "in " + lower.file;
   for (const std::string& key : shift.keys()) {
     const std::string from = shift.at(key).as_string();
     const auto value = lower_policy.get(from);
     if (!value) {
       shift.at(key).fail("a parameter of the lower policy {" + join(lower_policy.keys(), ", ") +
-                         "} (in " + lower.string() + ")");
+                         "} (" + lower_source + ")");
     }
     optimum[static_cast<Eigen::Index>(*space.index_of(key))] += value->as_double();
   }

@@ -4,6 +4,8 @@
 
 #include <sstream>
 
+#include "robot/gait_file.hpp"
+#include "tasks/ball_acquisition.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn {
@@ -13,6 +15,16 @@ const ParameterSpace kSpace{{{"x", "", 0, 1, -5, 5}, {"y", "", 0, 1, -5, 5}}};
 const ConfigNode kTaskNode =
     ConfigNode::parse("{name: noisy_quadratic, optimum: {x: 3, y: -2}, noise_sd: 1}", "t");
 const std::string kServe = std::string("'") + LAYLEARN_BINARY + "' robot serve";
+
+// A gait file's policy written inline, as flow YAML: {parameter: value, ...}.
+std::string inline_gait_text(const std::string& gait_file) {
+  const ConfigNode policy = ConfigNode::load_file(configs_dir() + "/" + gait_file).at("policy");
+  std::string out;
+  for (const std::string& key : policy.keys()) {
+    out += (out.empty() ? "{" : ", ") + key + ": " + policy.at(key).yaml().Scalar();
+  }
+  return out + "}";
+}
 
 std::vector<EvalJob> jobs(int n) {
   std::vector<EvalJob> out;
@@ -48,6 +60,58 @@ TEST(CommandEvaluator, RobotProcessesGiveWhatThreadsGiveAndLogEachEvaluationWhol
       }
     }
   }
+}
+
+// A robot on another machine sees none of the host's files: with the gait written inline and
+// `perception` left out (its defaults are configs/perception.yaml's) the acquisition task needs
+// none, so a robot told of a folder that does not exist serves it, and its trial is the one the
+// shipped config's settings (gait and perception files) give on the threads backend.
+TEST(CommandEvaluator, ARobotServesTheAcquisitionTaskWithAnInlineGaitAndNoHostFiles) {
+  const ParameterSpace& space = acquisition_space();
+  const ConfigNode with_files = ConfigNode::parse(
+      "{name: ball_acquisition, gait: gait-learned.yaml, perception: perception.yaml}", "t");
+  const ConfigNode path_free = ConfigNode::parse(
+      "{name: ball_acquisition, gait: " + inline_gait_text("gait-learned.yaml") + "}", "t");
+  const std::vector<EvalJob> job{{space.initial(), 1, Seed(5).child("evaluate").child(0)}};
+  const auto host_task = make_task(with_files, space, configs_dir());
+  ThreadEvaluator threads(*host_task, 1);
+  const auto expected = threads.evaluate(job, {});
+  const auto task = make_task(path_free, space, configs_dir());
+  CommandEvaluator robot(*task, make_remote_task(path_free, space, "/no/such/host/folder"), 1,
+                         {kServe, 60, 60, 1}, nullptr);
+  const auto got = robot.evaluate(job, {});
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].trials, expected[0].trials);
+}
+
+TEST(CommandEvaluator, ThePythonSkeletonTakesTheShippedRobotTasksAsLaylearnSendsThem) {
+  const std::string driver =
+      std::string("python3 '") + LAYLEARN_SOURCE_DIR + "/scripts/physical_robot_driver.py' --physical";
+  const auto failure = [&](const ConfigNode& node, const ParameterSpace& space) -> std::string {
+    const auto task = make_task(node, space, configs_dir());
+    CommandEvaluator robot(*task, make_remote_task(node, space, configs_dir()), 1,
+                           {driver, 30, 30, 1}, nullptr);
+    try {
+      const std::vector<EvalJob> job{{space.initial(), 1, Seed(1)}};
+      robot.evaluate(job, {});
+    } catch (const RobotFailure& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const ConfigNode gait_task = ConfigNode::load_file(configs_dir() + "/gait.yaml").at("task");
+  EXPECT_NE(failure(gait_task, gait_space()).find("NotImplementedError: walk_traversal"),
+            std::string::npos);
+  const ConfigNode acquisition_task =
+      ConfigNode::load_file(configs_dir() + "/acquisition.yaml").at("task");
+  EXPECT_NE(failure(acquisition_task, acquisition_space()).find("the frozen gait inline"),
+            std::string::npos);
+  const ConfigNode inline_gait = ConfigNode::parse(
+      "{name: ball_acquisition, gait: " + inline_gait_text("gait-learned.yaml") +
+          ", perception: perception.yaml}",
+      "t");
+  EXPECT_NE(failure(inline_gait, acquisition_space()).find("NotImplementedError: acquisition_trial"),
+            std::string::npos);
 }
 
 TEST(CommandEvaluator, ARobotAnsweringTheWrongRequestIsRetriedThenReported) {

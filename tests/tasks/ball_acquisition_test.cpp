@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
@@ -46,6 +47,60 @@ TEST(BallAcquisitionSettings, BadSettingsAreRefused) {
         "{name: ball_acquisition, gait: gait-initial.yaml, perception: nope.yaml}"}) {
     EXPECT_THROW(read_ball_acquisition_settings(task_node(bad), kConfigs), InputError) << bad;
   }
+}
+
+// The gait written inline, {parameter: value}, the path-free form a robot on another machine can
+// serve: the gait-learned.yaml file's policy map as flow YAML.
+std::string inline_learned_gait() {
+  const ConfigNode policy =
+      ConfigNode::load_file((kConfigs / "gait-learned.yaml").string()).at("policy");
+  std::string out;
+  for (const std::string& key : policy.keys()) {
+    out += (out.empty() ? "{" : ", ") + key + ": " + policy.at(key).yaml().Scalar();
+  }
+  return out + "}";
+}
+
+TEST(BallAcquisitionSettings, TheGaitMayBeWrittenInline) {
+  const BallAcquisitionSettings from_file = read_ball_acquisition_settings(
+      task_node("{name: ball_acquisition, gait: gait-learned.yaml}"), kConfigs);
+  const BallAcquisitionSettings in_line = read_ball_acquisition_settings(
+      task_node("{name: ball_acquisition, gait: " + inline_learned_gait() + "}"), kConfigs);
+  EXPECT_EQ(from_file.gait_file, (kConfigs / "gait-learned.yaml").string());
+  EXPECT_EQ(in_line.gait_file, "");
+  EXPECT_EQ(in_line.gait.locus_time, from_file.gait.locus_time);
+  EXPECT_NE(in_line.gait.locus_time, read_gait_file(initial_gait_path()).locus_time);
+  // It walks the same: one trial on either task is the same trial.
+  const ParameterSpace& space = acquisition_space();
+  const auto file_task =
+      make_task(task_node("{name: ball_acquisition, gait: gait-learned.yaml}"), space, kConfigs);
+  const auto inline_task = make_task(
+      task_node("{name: ball_acquisition, gait: " + inline_learned_gait() + "}"), space, kConfigs);
+  const Seed seed = Seed(3).child("evaluate").child(0);
+  EXPECT_EQ(file_task->make_worker()->evaluate(space.initial(), 1, seed, nullptr),
+            inline_task->make_worker()->evaluate(space.initial(), 1, seed, nullptr));
+}
+
+TEST(BallAcquisitionSettings, AnInlineGaitIsCheckedLikeAGaitFile) {
+  const auto error_of = [](const std::string& gait) -> std::string {
+    try {
+      read_ball_acquisition_settings(task_node("{name: ball_acquisition, gait: " + gait + "}"),
+                                     kConfigs);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string one_short = inline_learned_gait();
+  one_short.replace(one_short.find("front_locus_height: 4, "), 23, "");
+  EXPECT_NE(error_of(one_short).find("front_locus_height"), std::string::npos) << one_short;
+  std::string too_high = inline_learned_gait();
+  too_high.replace(too_high.find("front_locus_height: 4"), 21, "front_locus_height: 400");
+  EXPECT_NE(error_of(too_high).find("gait.front_locus_height"), std::string::npos)
+      << error_of(too_high);
+  EXPECT_NE(error_of("[1, 2]").find("a policy file's path or the policy inline"),
+            std::string::npos);
+  EXPECT_NE(error_of("no-such-gait.yaml").find("which does not exist"), std::string::npos);
 }
 
 TEST(BallAcquisition, TheInitialPolicyFileIsTableIII) {

@@ -51,6 +51,15 @@ TEST_F(ShiftedQuadraticTest, TheOptimumIsTheOffsetPlusTheLowerPolicysValues) {
   EXPECT_EQ(dynamic_cast<const ShiftedQuadratic&>(*only_x).optimum(), Eigen::Vector2d(-4, 0));
 }
 
+TEST_F(ShiftedQuadraticTest, TheLowerPolicyMayBeWrittenInline) {
+  const auto t = task("{name: shifted_quadratic, lower: {a: 2.5, b: -4}, offset: {x: 1}, "
+                      "shift: {x: a, y: b}}");
+  EXPECT_EQ(dynamic_cast<const ShiftedQuadratic&>(*t).optimum(), Eigen::Vector2d(3.5, -4));
+  EXPECT_NE(error_of("{name: shifted_quadratic, lower: {b: 1}, shift: {x: a}}")
+                .find("a parameter of the lower policy {b} (inline)"),
+            std::string::npos);
+}
+
 TEST_F(ShiftedQuadraticTest, DeclaresTheLowerResultItTakes) {
   ASSERT_EQ(task_inputs("shifted_quadratic").size(), 1u);
   EXPECT_EQ(task_inputs("shifted_quadratic")[0].setting, "lower");
@@ -67,7 +76,7 @@ TEST_F(ShiftedQuadraticTest, RefusesBadSettingsNamingTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("{name: shifted_quadratic, shift: {x: a}}").find("lower"), std::string::npos);
   EXPECT_NE(error_of("{name: shifted_quadratic, lower: none.yaml, shift: {x: a}}")
-                .find("none.yaml: expected a readable file"),
+                .find("none.yaml', which does not exist"),
             std::string::npos);
   EXPECT_NE(error_of("{name: shifted_quadratic, lower: lower.yaml, shift: {z: a}}").find("shift"),
             std::string::npos);
