@@ -1,5 +1,5 @@
 # The simulated senses of the ERS-7: every noise setting in one place (read by
-# read_perception_config in src/robot/perception_config.cpp; every key is optional and these
+# load_perception_config in src/robot/perception_config.cpp; every key is optional and these
 # are the defaults). The random draws come from the trial's seed. Units as the paper: mm, deg.
 # The model behind each number: docs/field-and-perception.md.
 
