@@ -30,7 +30,7 @@ const std::vector<Entry>& table() {
        &make_shifted_quadratic,
        {{"lower", "its policy's values shift this task's optimum (docs/benchmark-tasks.md)"}}},
       {"gait_traversal", &make_gait_traversal, {}},
-      {"ball_acquisition", &make_ball_acquisition, {{"gait", "the gait every trial walks on (a gait file)"}}},
+      {"ball_acquisition", &make_ball_acquisition, {{"gait", "the gait every trial walks on (a gait file, or the gait inline)"}}},
   };
   return t;
 }
