@@ -180,26 +180,37 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
                      .final_trials = plan.base.final_trials,
                      .curve_trials = plan.curve_trials,
                      .initial_scores = {},
-                     .learners = {}};
+                     .learners = {},
+                     .learners_to_run = {}};
+  const ComparisonFiles files{r.out / "comparison.json", r.out / "comparison.md",
+                              r.out / "comparison.svg"};
+  // The files are written as each learner finishes, partial until the last one has: a long
+  // comparison shows its table as it goes. The initial policy is measured (once, kept in
+  // measures/) when the first table is due.
   for (std::size_t l = 0; l < plan.learners.size(); ++l) {
     LearnerOutcome outcome{plan.learners[l], plan.learner_settings[l], {}};
     for (int seed = 1; seed <= plan.seeds; ++seed) {
       outcome.runs.push_back(finished_run(plan, l, seed, r.out, evaluator, progress));
     }
     in.learners.push_back(std::move(outcome));
+    if (in.initial_scores.empty()) {
+      for (int seed = 1; seed <= plan.seeds; ++seed) {
+        in.initial_scores.push_back(initial_score(plan, seed, r.out, evaluator));
+      }
+    }
+    in.learners_to_run.assign(plan.learners.begin() + static_cast<std::ptrdiff_t>(l) + 1,
+                              plan.learners.end());
+    const nlohmann::ordered_json c = comparison_json(in);
+    write_file_atomically(files.json, c.dump(2) + "\n");
+    write_file_atomically(files.markdown, comparison_markdown(c));
+    plot_comparison(c, r.out / "plot", files.svg, gnuplot);
+    progress << (in.learners_to_run.empty()
+                     ? std::string("comparison written: ")
+                     : "partial comparison written (" + std::to_string(l + 1) + " of " +
+                           std::to_string(plan.learners.size()) + " learners): ")
+             << files.json.string() << ", " << files.markdown.string() << ", "
+             << files.svg.string() << std::endl;
   }
-  for (int seed = 1; seed <= plan.seeds; ++seed) {
-    in.initial_scores.push_back(initial_score(plan, seed, r.out, evaluator));
-  }
-
-  const ComparisonFiles files{r.out / "comparison.json", r.out / "comparison.md",
-                              r.out / "comparison.svg"};
-  const nlohmann::ordered_json c = comparison_json(in);
-  write_file_atomically(files.json, c.dump(2) + "\n");
-  write_file_atomically(files.markdown, comparison_markdown(c));
-  plot_comparison(c, r.out / "plot", files.svg, gnuplot);
-  progress << "comparison written: " << files.json.string() << ", " << files.markdown.string()
-           << ", " << files.svg.string() << std::endl;
   return files;
 }
 

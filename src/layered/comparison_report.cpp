@@ -204,6 +204,10 @@ ojson comparison_json(const ComparisonInput& in) {
                {"scores", in.initial_scores}}},
              {"best_final", {{"learner", best_name}, {"score", best}}},
              {"reference", {{"learner", ref}, {"score", reference}}}};
+  if (!in.learners_to_run.empty()) {
+    j["partial"] = true;
+    j["learners_to_run"] = in.learners_to_run;
+  }
   ojson fraction_levels = ojson::object();
   for (const auto& [key, level] : levels) fraction_levels[key] = level;
   j["fraction_levels"] = fraction_levels;
@@ -226,6 +230,15 @@ std::string comparison_markdown(const ojson& c) {
     << " fresh trials, the same trials for every learner of a "
     << "seed; the interval is a 95% t-interval over seeds. Curves: each recommendation on "
     << c["curve_trials"].get<int>() << " of those trials (docs/comparison.md).\n\n";
+  if (c.contains("learners_to_run")) {
+    std::vector<std::string> to_run;
+    for (const ojson& n : c["learners_to_run"]) to_run.push_back(n.get<std::string>());
+    s << "**Partial: " << c["learners"].size() << " of " << c["learners"].size() + to_run.size()
+      << " learners finished; still to run: " << join(to_run, ", ")
+      << ".** The best final level, the fractions and the reading are among the finished "
+         "learners only; the comparison rewrites these files as each learner finishes (an "
+         "interrupted one continues with --resume).\n\n";
+  }
   const ojson& init = c["initial_policy"];
   s << "Initial policy: " << num(init["score_mean"]) << " " << interval_cell(init["score_ci95"])
     << ". Best final level: " << num(c["best_final"]["score"]) << " ("

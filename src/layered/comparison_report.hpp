@@ -24,7 +24,8 @@ struct ComparisonInput {
   std::int64_t budget_trials = 0;
   int trials_per_policy = 1, final_trials = 1, curve_trials = 1;
   std::vector<double> initial_scores;  // the initial policy on each seed's fresh trials
-  std::vector<LearnerOutcome> learners;
+  std::vector<LearnerOutcome> learners;       // the finished learners, in the plan's order
+  std::vector<std::string> learners_to_run;  // planned, not yet finished: a partial comparison
 };
 
 // The fractions of the improvement reported in trials_to_fraction.
@@ -34,6 +35,8 @@ inline constexpr double kFractions[] = {0.5, 0.8, 0.9, 1.0};
 // first learner listed.
 std::string reference_learner(const std::vector<LearnerOutcome>& learners);
 
+// While learners are still to run the result is partial: "partial": true and "learners_to_run"
+// are added, and the levels (best final, fractions) are those of the finished learners.
 nlohmann::ordered_json comparison_json(const ComparisonInput& input);
 std::string comparison_markdown(const nlohmann::ordered_json& comparison);
 

@@ -60,7 +60,15 @@ TEST_F(CompareCommand, ComparesThreeLearnersOnTheBernoulliBenchmark) {
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_NE(f.err.find("[cmaes seed 2/2] iteration 4: "), std::string::npos) << f.err;
   EXPECT_NE(f.err.find("[policy_gradient seed 1/2] learning in "), std::string::npos) << f.err;
+  // The table is written as each learner finishes, partial until the last.
+  EXPECT_NE(f.err.find("partial comparison written (1 of 3 learners): "), std::string::npos);
+  EXPECT_NE(f.err.find("partial comparison written (2 of 3 learners): "), std::string::npos);
+  EXPECT_LT(f.err.find("partial comparison written (2 of 3 learners): "),
+            f.err.find("[cmaes seed 1/2] learning in "));
+  EXPECT_NE(f.err.find("\ncomparison written: "), std::string::npos);
   const json c = load(dir_ / "a/comparison.json");
+  EXPECT_FALSE(c.contains("partial"));
+  EXPECT_FALSE(c.contains("learners_to_run"));
   EXPECT_EQ(c["seeds"], json::parse("[1, 2]"));
   EXPECT_EQ(c["budget_trials"], 384);
   EXPECT_EQ(c["final_trials"], 100);  // the config's
@@ -249,7 +257,17 @@ TEST_F(CompareCommand, AKilledComparisonResumesToTheSameResults) {
   }
   ::kill(pid, SIGKILL);
   ASSERT_EQ(testing::wait_program(pid, log).status, -SIGKILL);
-  EXPECT_FALSE(fs::exists(dir_ / "cut/comparison.json"));
+  // The two finished learners' table is there, marked partial.
+  const json partial = load(dir_ / "cut/comparison.json");
+  EXPECT_EQ(partial["partial"], true);
+  EXPECT_EQ(partial["learners_to_run"], json::parse(R"(["cmaes"])"));
+  ASSERT_EQ(partial["learners"].size(), 2u);
+  EXPECT_TRUE(partial["learners"].contains("random_search"));
+  EXPECT_EQ(partial["learners"]["policy_gradient"],
+            load(dir_ / "whole/comparison.json")["learners"]["policy_gradient"]);
+  EXPECT_NE(read(dir_ / "cut/comparison.md")
+                .find("**Partial: 2 of 3 learners finished; still to run: cmaes.**"),
+            std::string::npos);
   const fs::path finished = dir_ / "cut/runs/policy_gradient/seed-1/result.yaml";
   ASSERT_TRUE(fs::exists(finished));
   const std::string finished_log = read(dir_ / "cut/runs/policy_gradient/seed-1/trials.jsonl");
