@@ -140,11 +140,13 @@ RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const 
 }
 
 double initial_score(const ComparePlan& plan, int seed, const fs::path& out,
-                     LazyEvaluator& evaluator) {
+                     LazyEvaluator& evaluator, std::ostream& progress) {
   const fs::path measured = measure_file(out, "initial-policy", seed);
   if (fs::exists(measured)) {
     return nlohmann::json::parse(read_text(measured)).at("score").get<double>();
   }
+  progress << "[initial policy seed " << seed << "/" << plan.seeds << "] measuring on "
+           << plan.base.final_trials << " fresh trials" << std::endl;
   const EvalJob job{plan.base.space.initial(), plan.base.final_trials,
                     fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer)};
   const double score =
@@ -153,6 +155,8 @@ double initial_score(const ComparePlan& plan, int seed, const fs::path& out,
           .score;
   fs::create_directories(measured.parent_path());
   write_file_atomically(measured, nlohmann::json{{"score", score}}.dump() + "\n");
+  progress << "[initial policy seed " << seed << "/" << plan.seeds << "] score " << score
+           << std::endl;
   return score;
 }
 
@@ -195,7 +199,7 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
     in.learners.push_back(std::move(outcome));
     if (in.initial_scores.empty()) {
       for (int seed = 1; seed <= plan.seeds; ++seed) {
-        in.initial_scores.push_back(initial_score(plan, seed, r.out, evaluator));
+        in.initial_scores.push_back(initial_score(plan, seed, r.out, evaluator, progress));
       }
     }
     in.learners_to_run.assign(plan.learners.begin() + static_cast<std::ptrdiff_t>(l) + 1,

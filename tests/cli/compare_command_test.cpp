@@ -66,6 +66,9 @@ TEST_F(CompareCommand, ComparesThreeLearnersOnTheBernoulliBenchmark) {
   EXPECT_LT(f.err.find("partial comparison written (2 of 3 learners): "),
             f.err.find("[cmaes seed 1/2] learning in "));
   EXPECT_NE(f.err.find("\ncomparison written: "), std::string::npos);
+  // The initial policy is measured (and said so) before the first table.
+  EXPECT_LT(f.err.find("[initial policy seed 2/2] score "),
+            f.err.find("partial comparison written (1 of 3 learners): "));
   const json c = load(dir_ / "a/comparison.json");
   EXPECT_FALSE(c.contains("partial"));
   EXPECT_FALSE(c.contains("learners_to_run"));
