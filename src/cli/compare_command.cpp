@@ -18,7 +18,7 @@ void add_compare_command(CLI::App& app) {
     std::string config, learners, out, learners_config;
     int seeds = 0;
     std::optional<std::int64_t> budget_trials;
-    std::optional<int> robots, final_trials, curve_trials;
+    std::optional<int> robots, final_trials, curve_trials, measure_blocks;
     bool resume = false;
   };
   auto opt = std::make_shared<Options>();
@@ -36,6 +36,9 @@ void add_compare_command(CLI::App& app) {
                   "Fresh trials scoring each final recommendation (default: `final_trials`)");
   cmd->add_option("--curve-trials", opt->curve_trials,
                   "Fresh trials scoring each point of the curves (default: --final-trials)");
+  cmd->add_option("--measure-blocks", opt->measure_blocks,
+                  "Run each measurement's fresh trials as evaluations of B trials, each "
+                  "starting afresh (default: one evaluation of them all)");
   cmd->add_option("--learners-config", opt->learners_config,
                   "A YAML list of learner settings ({name: LEARNER, ...}), used for those named");
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted comparison in --out");
@@ -48,6 +51,7 @@ void add_compare_command(CLI::App& app) {
                            .robots = opt->robots,
                            .final_trials = opt->final_trials,
                            .curve_trials = opt->curve_trials,
+                           .measure_blocks = opt->measure_blocks,
                            .learners_config = std::nullopt,
                            .resume = opt->resume};
     if (!opt->learners_config.empty()) request.learners_config = opt->learners_config;

@@ -108,8 +108,13 @@ std::string read_text(const fs::path& p) {
 }
 
 // The finished run of (learner, seed): run, resumed or left as it is, then measured once.
-RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const fs::path& out,
-                        LazyEvaluator& evaluator, std::ostream& progress) {
+FreshTrials fresh_trials(const ComparePlan& plan, int seed) {
+  return {fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer),
+          plan.measure_block_trials};
+}
+
+RunMeasure finished_run(const ComparePlan& plan, const Task& task, std::size_t l, int seed,
+                        const fs::path& out, LazyEvaluator& evaluator, std::ostream& progress) {
   const std::string& name = plan.learners[l];
   const RunDirectory dir{run_dir(out, name, seed)};
   const fs::path measured = measure_file(out, name, seed);
@@ -129,9 +134,8 @@ RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const 
     prefixed << (started ? "resuming " : "learning in ") << dir.root.string() << std::endl;
     run_learning(plan.run_config(l, seed), dir.root, started, prefixed);
   }
-  RunMeasure m = measure_run(dir, plan.base.space, evaluator.get(),
-                             fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer),
-                             plan.curve_trials);
+  RunMeasure m = measure_run(dir, plan.base.space, task, evaluator.get(), fresh_trials(plan, seed),
+                             plan.curve_trials, plan.base.final_trials);
   prefixed << "final score " << m.final_score << "; curve of " << m.curve.size()
            << " recommendations measured" << std::endl;
   fs::create_directories(measured.parent_path());
@@ -139,7 +143,7 @@ RunMeasure finished_run(const ComparePlan& plan, std::size_t l, int seed, const 
   return m;
 }
 
-double initial_score(const ComparePlan& plan, int seed, const fs::path& out,
+double initial_score(const ComparePlan& plan, const Task& task, int seed, const fs::path& out,
                      LazyEvaluator& evaluator, std::ostream& progress) {
   const fs::path measured = measure_file(out, "initial-policy", seed);
   if (fs::exists(measured)) {
@@ -147,12 +151,8 @@ double initial_score(const ComparePlan& plan, int seed, const fs::path& out,
   }
   progress << "[initial policy seed " << seed << "/" << plan.seeds << "] measuring on "
            << plan.base.final_trials << " fresh trials" << std::endl;
-  const EvalJob job{plan.base.space.initial(), plan.base.final_trials,
-                    fresh_trials_seed(static_cast<std::uint64_t>(seed), plan.base.layer)};
-  const double score =
-      evaluator.get()
-          .evaluate(std::span(&job, 1), [](std::size_t, int, const TrialOutcome&) {})[0]
-          .score;
+  const double score = fresh_score(task, evaluator.get(), plan.base.space.initial(),
+                                   plan.base.final_trials, fresh_trials(plan, seed));
   fs::create_directories(measured.parent_path());
   write_file_atomically(measured, nlohmann::json{{"score", score}}.dump() + "\n");
   progress << "[initial policy seed " << seed << "/" << plan.seeds << "] score " << score
@@ -183,6 +183,7 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
                      .trials_per_policy = plan.base.trials_per_policy,
                      .final_trials = plan.base.final_trials,
                      .curve_trials = plan.curve_trials,
+                     .measure_block_trials = plan.measure_block_trials,
                      .initial_scores = {},
                      .learners = {},
                      .learners_to_run = {}};
@@ -194,12 +195,12 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
   for (std::size_t l = 0; l < plan.learners.size(); ++l) {
     LearnerOutcome outcome{plan.learners[l], plan.learner_settings[l], {}};
     for (int seed = 1; seed <= plan.seeds; ++seed) {
-      outcome.runs.push_back(finished_run(plan, l, seed, r.out, evaluator, progress));
+      outcome.runs.push_back(finished_run(plan, *task, l, seed, r.out, evaluator, progress));
     }
     in.learners.push_back(std::move(outcome));
     if (in.initial_scores.empty()) {
       for (int seed = 1; seed <= plan.seeds; ++seed) {
-        in.initial_scores.push_back(initial_score(plan, seed, r.out, evaluator, progress));
+        in.initial_scores.push_back(initial_score(plan, *task, seed, r.out, evaluator, progress));
       }
     }
     in.learners_to_run.assign(plan.learners.begin() + static_cast<std::ptrdiff_t>(l) + 1,

@@ -1,10 +1,12 @@
 #include "layered/comparison_measure.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
+#include "core/policy_file.hpp"
 
 namespace laylearn {
 
@@ -48,25 +50,77 @@ RunTrace read_run_trace(const std::filesystem::path& file, const ParameterSpace&
   return trace;
 }
 
-RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, Evaluator& evaluator,
-                       Seed fresh, int curve_trials) {
-  RunTrace trace = read_run_trace(dir.iterations(), space);
+std::vector<EvalJob> fresh_jobs(const Policy& policy, int trials, const FreshTrials& fresh) {
+  if (fresh.block_trials <= 0) return {{policy, trials, fresh.seed}};
   std::vector<EvalJob> jobs;
-  std::vector<std::size_t> job_of;  // recommendation -> job
-  for (const Policy& p : trace.recommendations) {
-    std::size_t j = 0;
-    while (j < jobs.size() && jobs[j].policy != p) ++j;
-    if (j == jobs.size()) jobs.push_back({p, curve_trials, fresh});
-    job_of.push_back(j);
+  for (int b = 0, left = trials; left > 0; ++b, left -= fresh.block_trials) {
+    jobs.push_back({policy, std::min(left, fresh.block_trials),
+                    fresh.seed.child("block").child(static_cast<std::uint64_t>(b))});
   }
+  return jobs;
+}
+
+namespace {
+
+// The task's aggregate of the trials of the jobs `which`.
+double aggregate_of(const Task& task, const std::vector<EvalResult>& results,
+                    const std::vector<std::size_t>& which) {
+  if (which.size() == 1) return results[which[0]].score;
+  std::vector<TrialOutcome> all;
+  for (std::size_t j : which) all.insert(all.end(), results[j].trials.begin(), results[j].trials.end());
+  return task.aggregate(all);
+}
+
+}  // namespace
+
+double fresh_score(const Task& task, Evaluator& evaluator, const Policy& policy, int trials,
+                   const FreshTrials& fresh) {
+  const std::vector<EvalJob> jobs = fresh_jobs(policy, trials, fresh);
+  const auto results = evaluator.evaluate(jobs, [](std::size_t, int, const TrialOutcome&) {});
+  std::vector<std::size_t> all(jobs.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = j;
+  return aggregate_of(task, results, all);
+}
+
+RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, const Task& task,
+                       Evaluator& evaluator, const FreshTrials& fresh, int curve_trials,
+                       int final_trials) {
+  RunTrace trace = read_run_trace(dir.iterations(), space);
+  // One batch for the whole run, so every robot is busy. An evaluation asked for twice (a
+  // policy recommended again, or the final policy's first blocks, which are its curve point's)
+  // runs once: its trials are the same.
+  std::vector<EvalJob> jobs;
+  std::vector<std::vector<std::size_t>> jobs_of;  // measurement -> its jobs
+  const auto add = [&](const Policy& p, int trials) {
+    std::vector<std::size_t> mine;
+    for (const EvalJob& job : fresh_jobs(p, trials, fresh)) {
+      std::size_t j = 0;
+      while (j < jobs.size() && !(jobs[j].policy == job.policy && jobs[j].trials == job.trials &&
+                                  jobs[j].seed == job.seed)) {
+        ++j;
+      }
+      if (j == jobs.size()) jobs.push_back(job);
+      mine.push_back(j);
+    }
+    jobs_of.push_back(std::move(mine));
+    return jobs_of.size() - 1;
+  };
+  std::vector<std::size_t> measurement_of;  // recommendation -> measurement
+  for (const Policy& p : trace.recommendations) measurement_of.push_back(add(p, curve_trials));
+  const bool blocks = fresh.block_trials > 0;
+  const std::size_t final_measurement =
+      blocks ? add(read_policy_file(dir.result().string(), space), final_trials) : 0;
   const std::vector<EvalResult> results =
       evaluator.evaluate(jobs, [](std::size_t, int, const TrialOutcome&) {});
   RunMeasure m;
   m.curve = trace.points;
-  for (std::size_t i = 0; i < m.curve.size(); ++i) m.curve[i].score = results[job_of[i]].score;
+  for (std::size_t i = 0; i < m.curve.size(); ++i) {
+    m.curve[i].score = aggregate_of(task, results, jobs_of[measurement_of[i]]);
+  }
   m.trials = m.curve.back().trials;
   m.robot_seconds = m.curve.back().robot_seconds;
-  m.final_score = ConfigNode::load_file(dir.result().string()).at("score").as_double();
+  m.final_score = blocks ? aggregate_of(task, results, jobs_of[final_measurement])
+                         : ConfigNode::load_file(dir.result().string()).at("score").as_double();
   return m;
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/parameter_space.hpp"
 #include "core/seed.hpp"
+#include "core/task.hpp"
 #include "eval/evaluator.hpp"
 #include "layered/comparison_stats.hpp"
 #include "layered/run_directory.hpp"
@@ -36,10 +37,29 @@ struct RunMeasure {
   static RunMeasure from_json(const nlohmann::json& j);  // throws nlohmann::json::exception
 };
 
-// Scores every recommendation of the finished run in `dir` on `curve_trials` trials seeded from
-// `fresh` (a policy recommended more than once is evaluated once: its trials are the same).
-RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, Evaluator& evaluator,
-                       Seed fresh, int curve_trials);
+// How a measurement's fresh trials are run. block_trials 0: one evaluation of all of them seeded
+// `seed` (run_learning's final evaluation is such a one). block_trials B > 0: evaluations of B
+// trials each (the last may be shorter), block b seeded seed.child("block").child(b), so that a
+// task whose trials follow on from each other (ball acquisition's continuous mode) starts afresh
+// every B trials; the score is the task's aggregate of all the blocks' trials.
+struct FreshTrials {
+  Seed seed;
+  int block_trials = 0;
+};
+// The evaluations of `trials` fresh trials of `policy`.
+std::vector<EvalJob> fresh_jobs(const Policy& policy, int trials, const FreshTrials& fresh);
+// Runs `fresh_jobs` and aggregates: the policy's score on those trials.
+double fresh_score(const Task& task, Evaluator& evaluator, const Policy& policy, int trials,
+                   const FreshTrials& fresh);
+
+// Scores every recommendation of the finished run in `dir` on `curve_trials` fresh trials (a
+// policy recommended more than once is evaluated once: its trials are the same). The final
+// score: with one continuous block, result.yaml's (run_learning's final evaluation, on the same
+// seed); with blocks, the run's result policy measured on `final_trials` fresh trials in blocks
+// (of which the curve's trials are the first).
+RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, const Task& task,
+                       Evaluator& evaluator, const FreshTrials& fresh, int curve_trials,
+                       int final_trials);
 
 // The fresh-trial seed of a run seed: run_learning's final evaluation seed, which no learning
 // iteration draws from and every learner of the same seed shares.

@@ -86,6 +86,13 @@ ComparePlan make_compare_plan(const CompareRequest& r) {
     throw InputError("", "--curve-trials", "a whole number >= 1",
                      std::to_string(plan.curve_trials));
   }
+  if (r.measure_blocks) {
+    if (*r.measure_blocks < 1) {
+      throw InputError("", "--measure-blocks", "a whole number >= 1",
+                       std::to_string(*r.measure_blocks));
+    }
+    plan.measure_block_trials = *r.measure_blocks;
+  }
   if (r.budget_trials) {
     if (*r.budget_trials < 1) {
       throw InputError("", "--budget-trials", "a whole number >= 1",
@@ -168,6 +175,9 @@ YAML::Node ComparePlan::to_yaml() const {
   out["budget_trials"] = scalar(std::to_string(budget_trials));
   out["final_trials"] = scalar(std::to_string(base.final_trials));
   out["curve_trials"] = scalar(std::to_string(curve_trials));
+  if (measure_block_trials > 0) {
+    out["measure_block_trials"] = scalar(std::to_string(measure_block_trials));
+  }
   YAML::Node runs(YAML::NodeType::Map);
   for (std::size_t l = 0; l < learners.size(); ++l) {
     LearnConfig c = run_config(l, 1);

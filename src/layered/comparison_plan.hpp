@@ -24,6 +24,7 @@ struct CompareRequest {
   std::optional<int> robots;                             // default: the config's robots
   std::optional<int> final_trials;                       // default: the config's final_trials
   std::optional<int> curve_trials;                       // default: final_trials
+  std::optional<int> measure_blocks;  // fresh trials in evaluations of this many (default: one)
   std::optional<std::filesystem::path> learners_config;  // a list of learner nodes
   bool resume = false;
 };
@@ -36,10 +37,12 @@ struct ComparePlan {
   int seeds = 1;
   std::int64_t budget_trials = 0;
   int curve_trials = 1;
+  int measure_block_trials = 0;  // 0: each measurement one evaluation (comparison_measure.hpp)
 
   // The learn config of one run: the learner's node, `budget: {trials: T}`, seed `seed`.
   LearnConfig run_config(std::size_t learner, int seed) const;
-  // What comparison-plan.yaml holds (robots, which change no result, left out).
+  // What comparison-plan.yaml holds (robots, which change no result, left out;
+  // measure_block_trials only when set, so plans from before it still resume).
   YAML::Node to_yaml() const;
 };
 

@@ -204,6 +204,7 @@ ojson comparison_json(const ComparisonInput& in) {
                {"scores", in.initial_scores}}},
              {"best_final", {{"learner", best_name}, {"score", best}}},
              {"reference", {{"learner", ref}, {"score", reference}}}};
+  if (in.measure_block_trials > 0) j["measure_block_trials"] = in.measure_block_trials;
   if (!in.learners_to_run.empty()) {
     j["partial"] = true;
     j["learners_to_run"] = in.learners_to_run;
@@ -229,7 +230,12 @@ std::string comparison_markdown(const ojson& c) {
     << " per policy). Final score: the run's recommendation on " << c["final_trials"].get<int>()
     << " fresh trials, the same trials for every learner of a "
     << "seed; the interval is a 95% t-interval over seeds. Curves: each recommendation on "
-    << c["curve_trials"].get<int>() << " of those trials (docs/comparison.md).\n\n";
+    << c["curve_trials"].get<int>() << " of those trials (docs/comparison.md).";
+  if (c.contains("measure_block_trials")) {
+    s << " Fresh trials run in evaluations of " << c["measure_block_trials"].get<int>()
+      << ", each starting afresh.";
+  }
+  s << "\n\n";
   if (c.contains("learners_to_run")) {
     std::vector<std::string> to_run;
     for (const ojson& n : c["learners_to_run"]) to_run.push_back(n.get<std::string>());

@@ -23,6 +23,7 @@ struct ComparisonInput {
   std::string layer, task, score_unit;
   std::int64_t budget_trials = 0;
   int trials_per_policy = 1, final_trials = 1, curve_trials = 1;
+  int measure_block_trials = 0;  // 0: each measurement one evaluation
   std::vector<double> initial_scores;  // the initial policy on each seed's fresh trials
   std::vector<LearnerOutcome> learners;       // the finished learners, in the plan's order
   std::vector<std::string> learners_to_run;  // planned, not yet finished: a partial comparison

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "../layered/run_fixture.hpp"
+#include "core/config_node.hpp"
 #include "run_program.hpp"
 
 namespace laylearn {
@@ -159,6 +160,43 @@ struct BadCase {
   std::string message;
 };
 
+// Measured in blocks: the plan and the results say so, the final score is the compare's own
+// measure of the result policy (not run_learning's final evaluation), and a resume must keep it.
+TEST_F(CompareCommand, MeasuresInBlocksWhenAsked) {
+  const std::string cfg = write("slow.yaml", kSlowConfig).string();
+  const std::vector<std::string> args = {cfg, "--learners", "policy_gradient,random_search",
+                                         "--seeds", "2", "--measure-blocks", "4"};
+  std::vector<std::string> a = args;
+  a.insert(a.end(), {"--out", (dir_ / "blocks").string()});
+  const auto f = compare(a, "blocks");
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_NE(read(dir_ / "blocks/comparison-plan.yaml").find("measure_block_trials: 4"),
+            std::string::npos);
+  const json c = load(dir_ / "blocks/comparison.json");
+  EXPECT_EQ(c["measure_block_trials"], 4);
+  EXPECT_NE(read(dir_ / "blocks/comparison.md").find("Fresh trials run in evaluations of 4, each "
+                                                     "starting afresh."),
+            std::string::npos);
+  const json result_scores = json::array(
+      {ConfigNode::load_file((dir_ / "blocks/runs/policy_gradient/seed-1/result.yaml").string())
+           .at("score")
+           .as_double(),
+       ConfigNode::load_file((dir_ / "blocks/runs/policy_gradient/seed-2/result.yaml").string())
+           .at("score")
+           .as_double()});
+  EXPECT_NE(c["learners"]["policy_gradient"]["final_scores"], result_scores);
+  // 20 trials in blocks of 4: a multiple of 1/20.
+  for (const json& s : c["learners"]["policy_gradient"]["final_scores"]) {
+    EXPECT_NEAR(s.get<double>() * 20, std::round(s.get<double>() * 20), 1e-9);
+  }
+  // Without the option a plan without blocks is not the same comparison.
+  const auto refused = compare({cfg, "--learners", "policy_gradient,random_search", "--seeds", "2",
+                                "--out", (dir_ / "blocks").string(), "--resume"},
+                               "refused");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("measure_block_trials"), std::string::npos) << refused.err;
+}
+
 TEST_F(CompareCommand, RefusesBadInputBeforeCreatingAnything) {
   const std::string it_only = write("it.yaml",
                                     [] {
@@ -181,6 +219,8 @@ TEST_F(CompareCommand, RefusesBadInputBeforeCreatingAnything) {
       {{kBernoulli, "--learners", "random_search", "--seeds", "2", "--budget-trials", "100"},
        "at least 180 trials"},
       {{it_only, "--learners", "cmaes", "--seeds", "2"}, "budget.trials"},
+      {{kBernoulli, "--learners", "cmaes", "--seeds", "2", "--measure-blocks", "0"},
+       "key '--measure-blocks': expected a whole number >= 1, found 0"},
       {{kBernoulli, "--learners", "cmaes", "--seeds", "2", "--learners-config", unknown},
        "unknown.yaml:1: key '[0].name'"},
       {{kBernoulli, "--learners", "cmaes", "--seeds", "2", "--learners-config", twice},

@@ -61,7 +61,8 @@ TEST_F(ComparisonMeasure, CurveIsScoredOnTheFinalEvaluationsTrials) {
   NoisyQuadratic task(space, Eigen::Vector2d(2, -1), Eigen::Vector2d(1, 1), 1, {3, 0});
   ThreadEvaluator evaluator(task, 2);
   const Seed fresh = fresh_trials_seed(4, "m");
-  const RunMeasure m = measure_run(RunDirectory{dir_ / "run"}, space, evaluator, fresh, 7);
+  const RunMeasure m =
+      measure_run(RunDirectory{dir_ / "run"}, space, task, evaluator, {fresh, 0}, 7, 7);
   EXPECT_EQ(m.trials, 48);
   EXPECT_EQ(m.robot_seconds, 144.0);
   ASSERT_EQ(m.curve.size(), 5u);
@@ -76,6 +77,41 @@ TEST_F(ComparisonMeasure, CurveIsScoredOnTheFinalEvaluationsTrials) {
   EXPECT_EQ(back.final_score, m.final_score);
   ASSERT_EQ(back.curve.size(), m.curve.size());
   for (std::size_t i = 0; i < m.curve.size(); ++i) EXPECT_EQ(back.curve[i].score, m.curve[i].score);
+}
+
+TEST_F(ComparisonMeasure, InBlocksEachBlockIsAFreshEvaluationAndTheFinalIsMeasuredOnThem) {
+  const ParameterSpace& space = space_;
+  NoisyQuadratic task(space, Eigen::Vector2d(2, -1), Eigen::Vector2d(1, 1), 1, {3, 0});
+  ThreadEvaluator evaluator(task, 2);
+  const Seed fresh = fresh_trials_seed(4, "m");
+  const std::vector<EvalJob> jobs = fresh_jobs(space.initial(), 7, {fresh, 3});
+  ASSERT_EQ(jobs.size(), 3u);
+  EXPECT_EQ(jobs[0].trials, 3);
+  EXPECT_EQ(jobs[1].trials, 3);
+  EXPECT_EQ(jobs[2].trials, 1);
+  EXPECT_EQ(jobs[1].seed, fresh.child("block").child(1));
+  EXPECT_EQ(fresh_jobs(space.initial(), 7, {fresh, 0}).size(), 1u);
+  // By hand: the mean of the trial values of the blocks, a policy's blocks seeded alike.
+  const auto mean_of_blocks = [&](const Policy& p, int trials) {
+    double sum = 0;
+    for (const EvalJob& job : fresh_jobs(p, trials, {fresh, 3})) {
+      const std::vector<EvalResult> r = evaluator.evaluate(std::span(&job, 1), {});
+      for (const TrialOutcome& t : r[0].trials) sum += t.value;
+    }
+    return sum / trials;
+  };
+  const RunMeasure m =
+      measure_run(RunDirectory{dir_ / "run"}, space, task, evaluator, {fresh, 3}, 4, 7);
+  ASSERT_EQ(m.curve.size(), 5u);
+  EXPECT_DOUBLE_EQ(m.curve.front().score, mean_of_blocks(space.initial(), 4));
+  EXPECT_DOUBLE_EQ(fresh_score(task, evaluator, space.initial(), 4, {fresh, 3}),
+                   m.curve.front().score);
+  const Policy result = read_policy_file((dir_ / "run/result.yaml").string(), space);
+  EXPECT_DOUBLE_EQ(m.final_score, mean_of_blocks(result, 7));
+  // Not run_learning's final evaluation (one block of 7 on the unsplit seed).
+  EXPECT_NE(m.final_score,
+            ConfigNode::load_file((dir_ / "run/result.yaml").string()).at("score").as_double());
+  EXPECT_EQ(m.trials, 48);
 }
 
 TEST_F(ComparisonMeasure, RefusesALogThatIsNotARunsIterations) {
