@@ -45,7 +45,8 @@ Policy read_policy_file(const std::string& path, const ParameterSpace& space) {
   return space.policy_from_config(root.at("policy"));
 }
 
-PolicySetting read_policy_setting(const ConfigNode& setting, const std::filesystem::path& config_dir) {
+PolicySetting read_policy_setting(const ConfigNode& setting,
+                                  const std::filesystem::path& config_dir) {
   if (setting.is_map()) return {setting, ""};
   if (!setting.is_scalar()) {
     setting.fail("a policy file's path or the policy inline, a map {parameter: value}");

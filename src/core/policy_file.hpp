@@ -33,7 +33,8 @@ struct PolicySetting {
 };
 // A path that is not an existing file, or a node that is neither a string nor a map, is an
 // InputError naming the setting.
-PolicySetting read_policy_setting(const ConfigNode& setting, const std::filesystem::path& config_dir);
+PolicySetting read_policy_setting(const ConfigNode& setting,
+                                  const std::filesystem::path& config_dir);
 
 // The file's text. Numbers are written in the shortest form that reads back as the same double.
 std::string format_policy_file(const ParameterSpace& space, const Policy& policy,

@@ -213,8 +213,8 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
                      ? std::string("comparison written: ")
                      : "partial comparison written (" + std::to_string(l + 1) + " of " +
                            std::to_string(plan.learners.size()) + " learners): ")
-             << files.json.string() << ", " << files.markdown.string() << ", "
-             << files.svg.string() << std::endl;
+             << files.json.string() << ", " << files.markdown.string() << ", " << files.svg.string()
+             << std::endl;
   }
   return files;
 }

@@ -67,7 +67,8 @@ double aggregate_of(const Task& task, const std::vector<EvalResult>& results,
                     const std::vector<std::size_t>& which) {
   if (which.size() == 1) return results[which[0]].score;
   std::vector<TrialOutcome> all;
-  for (std::size_t j : which) all.insert(all.end(), results[j].trials.begin(), results[j].trials.end());
+  for (std::size_t j : which)
+    all.insert(all.end(), results[j].trials.begin(), results[j].trials.end());
   return task.aggregate(all);
 }
 

@@ -30,7 +30,8 @@ enum class AcquisitionMode {
 };
 
 struct BallAcquisitionSettings {
-  std::string gait_file;  // the gait file read (empty when the gait is inline); `gait` holds its values
+  std::string
+      gait_file;  // the gait file read (empty when the gait is inline); `gait` holds its values
   GaitParams gait;
   AcquisitionMode mode = AcquisitionMode::continuous;
   // A trial that has not reached a capture attempt after this much robot time is a failure.

@@ -164,8 +164,8 @@ struct BadCase {
 // measure of the result policy (not run_learning's final evaluation), and a resume must keep it.
 TEST_F(CompareCommand, MeasuresInBlocksWhenAsked) {
   const std::string cfg = write("slow.yaml", kSlowConfig).string();
-  const std::vector<std::string> args = {cfg, "--learners", "policy_gradient,random_search",
-                                         "--seeds", "2", "--measure-blocks", "4"};
+  const std::vector<std::string> args = {
+      cfg, "--learners", "policy_gradient,random_search", "--seeds", "2", "--measure-blocks", "4"};
   std::vector<std::string> a = args;
   a.insert(a.end(), {"--out", (dir_ / "blocks").string()});
   const auto f = compare(a, "blocks");
@@ -174,8 +174,9 @@ TEST_F(CompareCommand, MeasuresInBlocksWhenAsked) {
             std::string::npos);
   const json c = load(dir_ / "blocks/comparison.json");
   EXPECT_EQ(c["measure_block_trials"], 4);
-  EXPECT_NE(read(dir_ / "blocks/comparison.md").find("Fresh trials run in evaluations of 4, each "
-                                                     "starting afresh."),
+  EXPECT_NE(read(dir_ / "blocks/comparison.md")
+                .find("Fresh trials run in evaluations of 4, each "
+                      "starting afresh."),
             std::string::npos);
   const json result_scores = json::array(
       {ConfigNode::load_file((dir_ / "blocks/runs/policy_gradient/seed-1/result.yaml").string())

@@ -85,8 +85,8 @@ TEST(CommandEvaluator, ARobotServesTheAcquisitionTaskWithAnInlineGaitAndNoHostFi
 }
 
 TEST(CommandEvaluator, ThePythonSkeletonTakesTheShippedRobotTasksAsLaylearnSendsThem) {
-  const std::string driver =
-      std::string("python3 '") + LAYLEARN_SOURCE_DIR + "/scripts/physical_robot_driver.py' --physical";
+  const std::string driver = std::string("python3 '") + LAYLEARN_SOURCE_DIR +
+                             "/scripts/physical_robot_driver.py' --physical";
   const auto failure = [&](const ConfigNode& node, const ParameterSpace& space) -> std::string {
     const auto task = make_task(node, space, configs_dir());
     CommandEvaluator robot(*task, make_remote_task(node, space, configs_dir()), 1,
@@ -106,12 +106,13 @@ TEST(CommandEvaluator, ThePythonSkeletonTakesTheShippedRobotTasksAsLaylearnSends
       ConfigNode::load_file(configs_dir() + "/acquisition.yaml").at("task");
   EXPECT_NE(failure(acquisition_task, acquisition_space()).find("the frozen gait inline"),
             std::string::npos);
-  const ConfigNode inline_gait = ConfigNode::parse(
-      "{name: ball_acquisition, gait: " + inline_gait_text("gait-learned.yaml") +
-          ", perception: perception.yaml}",
-      "t");
-  EXPECT_NE(failure(inline_gait, acquisition_space()).find("NotImplementedError: acquisition_trial"),
-            std::string::npos);
+  const ConfigNode inline_gait =
+      ConfigNode::parse("{name: ball_acquisition, gait: " + inline_gait_text("gait-learned.yaml") +
+                            ", perception: perception.yaml}",
+                        "t");
+  EXPECT_NE(
+      failure(inline_gait, acquisition_space()).find("NotImplementedError: acquisition_trial"),
+      std::string::npos);
 }
 
 TEST(CommandEvaluator, ARobotAnsweringTheWrongRequestIsRetriedThenReported) {
