@@ -45,7 +45,6 @@ void evaluate(const EvaluateOptions& o) {
     throw InputError("", "--gait", "an existing gait file",
                      "'" + o.gait + "', which does not exist");
   }
-  s.gait_file = o.gait;
   s.gait = read_gait_file(o.gait);
   s.mode = o.mode == "reset" ? AcquisitionMode::reset : AcquisitionMode::continuous;
   const std::string perception_path =

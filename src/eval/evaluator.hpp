@@ -18,6 +18,11 @@ struct EvalJob {
   Policy policy;
   int trials = 1;
   Seed seed{0};
+  // The same evaluation: the same policy values, trial count and seed, hence the same trials.
+  bool operator==(const EvalJob& o) const {
+    return trials == o.trials && seed == o.seed && policy.size() == o.policy.size() &&
+           policy == o.policy;
+  }
 };
 
 struct EvalResult {

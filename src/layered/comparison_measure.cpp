@@ -95,11 +95,8 @@ RunMeasure measure_run(const RunDirectory& dir, const ParameterSpace& space, con
   const auto add = [&](const Policy& p, int trials) {
     std::vector<std::size_t> mine;
     for (const EvalJob& job : fresh_jobs(p, trials, fresh)) {
-      std::size_t j = 0;
-      while (j < jobs.size() && !(jobs[j].policy == job.policy && jobs[j].trials == job.trials &&
-                                  jobs[j].seed == job.seed)) {
-        ++j;
-      }
+      const std::size_t j =
+          static_cast<std::size_t>(std::find(jobs.begin(), jobs.end(), job) - jobs.begin());
       if (j == jobs.size()) jobs.push_back(job);
       mine.push_back(j);
     }

@@ -90,9 +90,7 @@ BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
   node.check_keys({"name", "gait", "mode", "time_limit_s", "near_wall_mm", "perception"});
   BallAcquisitionSettings s;
   // A gait file or the gait inline (the path-free form for robots on other machines).
-  const PolicySetting gait = read_policy_setting(node.at("gait"), config_dir);
-  s.gait_file = gait.file;
-  s.gait = gait_from_config(gait.policy);
+  s.gait = gait_from_config(read_policy_setting(node.at("gait"), config_dir).policy);
   if (auto m = node.get("mode")) {
     const std::string v = m->as_string();
     if (v == "continuous") {

@@ -30,9 +30,7 @@ enum class AcquisitionMode {
 };
 
 struct BallAcquisitionSettings {
-  std::string
-      gait_file;  // the gait file read (empty when the gait is inline); `gait` holds its values
-  GaitParams gait;
+  GaitParams gait;  // the frozen lower layer, from a gait file or written inline
   AcquisitionMode mode = AcquisitionMode::continuous;
   // A trial that has not reached a capture attempt after this much robot time is a failure.
   double time_limit_s = 60;

@@ -66,8 +66,6 @@ TEST(BallAcquisitionSettings, TheGaitMayBeWrittenInline) {
       task_node("{name: ball_acquisition, gait: gait-learned.yaml}"), kConfigs);
   const BallAcquisitionSettings in_line = read_ball_acquisition_settings(
       task_node("{name: ball_acquisition, gait: " + inline_learned_gait() + "}"), kConfigs);
-  EXPECT_EQ(from_file.gait_file, (kConfigs / "gait-learned.yaml").string());
-  EXPECT_EQ(in_line.gait_file, "");
   EXPECT_EQ(in_line.gait.locus_time, from_file.gait.locus_time);
   EXPECT_NE(in_line.gait.locus_time, read_gait_file(initial_gait_path()).locus_time);
   // It walks the same: one trial on either task is the same trial.
