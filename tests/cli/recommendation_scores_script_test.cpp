@@ -1,0 +1,146 @@
+// scripts/recommendation_scores.py on a hand-made comparison directory, scoring with the real
+// program.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../layered/run_fixture.hpp"
+#include "run_program.hpp"
+
+namespace laylearn {
+namespace {
+
+struct ScriptRun {
+  int status = -1;
+  std::string out;
+};
+
+ScriptRun run_script(const std::string& args) {
+  const std::string cmd = "python3 " + std::string(LAYLEARN_SOURCE_DIR) +
+                          "/scripts/recommendation_scores.py " + args +
+                          " --laylearn " LAYLEARN_BINARY " 2>/dev/null";
+  ScriptRun r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int raw = ::pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+// An acquisition policy with slowdown_dist `d` (the other parameters the paper's initial ones).
+nlohmann::json policy(double d) {
+  return {{"slowdown_dist", d},
+          {"slowdown_factor", 0.8},
+          {"capture_angle", 15.0},
+          {"capture_dist", 110.0},
+          {"turn_cutoff", 90.0}};
+}
+
+// An iteration record as the learners log it: `policies` policies of `trials` trials each.
+std::string iteration(int i, double base, double next, int policies, int trials) {
+  nlohmann::json ps = nlohmann::json::array();
+  for (int k = 0; k < policies; ++k) {
+    nlohmann::json ts = nlohmann::json::array();
+    for (int t = 0; t < trials; ++t) ts.push_back({{"value", 0.0}, {"robot_seconds", 1.0}});
+    ps.push_back({{"values", policy(base)}, {"score", 0.0}, {"trials", ts}});
+  }
+  return nlohmann::json{{"iteration", i},
+                        {"base", policy(base)},
+                        {"next_base", policy(next)},
+                        {"policies", ps}}
+             .dump() +
+         "\n";
+}
+
+class RecommendationScoresScript : public testing::TempDirTest {
+ protected:
+  // runs/LEARNER/seed-1 with three iterations of 2 policies x 2 trials: the recommendations are
+  // slowdown_dist d0 (0 trials), d1 (4), d2 (8), d3 (12).
+  void add_run(const std::string& learner, double d0, double d1, double d2, double d3) const {
+    const auto run = dir_ / "cmp" / "runs" / learner / "seed-1";
+    std::filesystem::create_directories(run);
+    write("cmp/runs/" + learner + "/seed-1/iterations.jsonl",
+          iteration(0, d0, d1, 2, 2) + iteration(1, d1, d2, 2, 2) + iteration(2, d2, d3, 2, 2));
+    write("cmp/runs/" + learner + "/seed-1/result.yaml", "policy: {}\n");
+  }
+  // The slowdown_dist of every policy the script scored, from the policy files it wrote.
+  std::vector<double> scored_slowdown_dists() const {
+    std::vector<double> out;
+    for (const auto& e : std::filesystem::directory_iterator(dir_ / "out" / "evaluations")) {
+      if (e.path().extension() != ".json") continue;
+      out.push_back(nlohmann::json::parse(read(e.path()))["policy"]["slowdown_dist"]);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  std::string args(const std::string& at) const {
+    return (dir_ / "cmp").string() + " --learners bayes_opt --at " + at +
+           " --trials 1 --robots 1 --out " + (dir_ / "out").string();
+  }
+};
+
+TEST_F(RecommendationScoresScript, ScoresTheRecommendationMadeWithinEachBudgetOnTheSameTrials) {
+  add_run("policy_gradient", 200, 210, 220, 230);
+  add_run("bayes_opt", 200, 500, 600, 700);
+  // 5 trials: bayes_opt's recommendation after its first iteration (4 trials); 8: after two.
+  // The reference is scored at its budgets and at its end (12 trials).
+  const ScriptRun r = run_script(args("5,8"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(scored_slowdown_dists(), (std::vector<double>{210, 220, 230, 500, 600}));
+  EXPECT_NE(r.out.find("| bayes_opt | 5 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| policy_gradient | 12 |"), std::string::npos) << r.out;
+  // Each score is the program's own for that policy on seed 5000 + 1, and the table says so.
+  const auto scores = nlohmann::json::parse(read(dir_ / "out" / "scores.json"));
+  EXPECT_EQ(scores["seed_base"], 5000);
+  EXPECT_EQ(scores["reference_final_trials"], 12);
+  const auto policy_file = write("p.yaml", "policy: " + policy(600).dump() + "\n");
+  const auto direct =
+      testing::run_program({"acquisition", "evaluate", "--policy", policy_file.string(), "--gait",
+                            std::string(LAYLEARN_SOURCE_DIR) + "/configs/gait-learned.yaml",
+                            "--trials", "1", "--seed", "5001", "--json"},
+                           (dir_ / "direct").string());
+  ASSERT_EQ(direct.status, 0) << direct.err;
+  const double rate = nlohmann::json::parse(direct.out)["success_rate"];
+  EXPECT_EQ(scores["learners"]["bayes_opt"]["8"]["per_seed"][0].get<double>(), rate);
+  const double ref = scores["learners"]["policy_gradient"]["12"]["per_seed"][0];
+  EXPECT_EQ(scores["learners"]["bayes_opt"]["8"]["minus_reference_final"]["mean"].get<double>(),
+            rate - ref);
+}
+
+TEST_F(RecommendationScoresScript, AnInterruptedRunKeepsTheEvaluationsItFinished) {
+  add_run("policy_gradient", 200, 210, 220, 230);
+  add_run("bayes_opt", 200, 500, 600, 700);
+  ASSERT_EQ(run_script(args("4")).status, 0);
+  // A kept evaluation is read, not run again: mark one and see the mark in the table.
+  for (const auto& e : std::filesystem::directory_iterator(dir_ / "out" / "evaluations")) {
+    if (e.path().extension() != ".json") continue;
+    auto j = nlohmann::json::parse(read(e.path()));
+    if (j["policy"]["slowdown_dist"] != 500) continue;
+    j["success_rate"] = 0.625;
+    write(std::filesystem::relative(e.path(), dir_).string(), j.dump());
+  }
+  const ScriptRun again = run_script(args("4"));
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_NE(again.out.find("| bayes_opt | 4 | 0.625 |"), std::string::npos) << again.out;
+}
+
+TEST_F(RecommendationScoresScript, BadInputExitsWithStatusTwo) {
+  EXPECT_EQ(run_script(args("4")).status, 2);  // no runs
+  add_run("policy_gradient", 200, 210, 220, 230);
+  add_run("bayes_opt", 200, 500, 600, 700);
+  EXPECT_EQ(run_script(args("four")).status, 2);
+  write("cmp/runs/bayes_opt/seed-1/iterations.jsonl", "{not json\n");
+  EXPECT_EQ(run_script(args("4")).status, 2);
+}
+
+}  // namespace
+}  // namespace laylearn
