@@ -140,6 +140,8 @@ TEST_F(RecommendationScoresScript, BadInputExitsWithStatusTwo) {
   EXPECT_EQ(run_script(args("four")).status, 2);
   write("cmp/runs/bayes_opt/seed-1/iterations.jsonl", "{not json\n");
   EXPECT_EQ(run_script(args("4")).status, 2);
+  // Refused before any trial ran: the reference learner's good runs were not scored either.
+  EXPECT_TRUE(scored_slowdown_dists().empty());
 }
 
 }  // namespace
