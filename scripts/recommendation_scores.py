@@ -44,6 +44,12 @@ def interval(xs):
     return m, [m - half, m + half]
 
 
+def shown(path, root):
+    """A file under the project's folder as a path relative to it; others as given."""
+    rel = os.path.relpath(os.path.abspath(path), os.path.abspath(root))
+    return path if rel.startswith("..") else rel
+
+
 def fail(msg):
     print(f"recommendation_scores: {msg}", file=sys.stderr)
     sys.exit(2)
@@ -154,9 +160,9 @@ def main():
 
     ref_final_t = max(scores[a.reference])
     ref = scores[a.reference][ref_final_t]
-    summary = {"comparison": os.path.abspath(a.comparison_dir), "trials": a.trials, "seed_base": a.seed_base,
+    summary = {"comparison": a.comparison_dir, "trials": a.trials, "seed_base": a.seed_base,
                "seeds": common, "reference": a.reference, "reference_final_trials": ref_final_t,
-               "gait": a.gait, "learners": {}}
+               "gait": shown(a.gait, root), "perception": shown(a.perception, root), "learners": {}}
     lines = [f"Each recommendation on {a.trials} fresh trials (evaluations of 12, `laylearn acquisition evaluate "
              f"--seed {a.seed_base}+k` for run seed k, the same trials for every policy of a seed); seeds "
              f"{', '.join(map(str, common))}. Difference: against {a.reference}'s final recommendation "

@@ -12,4 +12,8 @@ plot 'policy_gradient.dat' using 1:3:4 with filledcurves lc rgb '#0072B2' notitl
      'policy_gradient.dat' using 1:2 with lines lw 2 lc rgb '#0072B2' title 'policy_gradient', \
      'cmaes.dat' using 1:3:4 with filledcurves lc rgb '#D55E00' notitle, \
      'cmaes.dat' using 1:2 with lines lw 2 lc rgb '#D55E00' title 'cmaes', \
+     'bayes_opt.dat' using 1:3:4 with filledcurves lc rgb '#009E73' notitle, \
+     'bayes_opt.dat' using 1:2 with lines lw 2 lc rgb '#009E73' title 'bayes_opt', \
+     'hill_climb.dat' using 1:3:4 with filledcurves lc rgb '#CC79A7' notitle, \
+     'hill_climb.dat' using 1:2 with lines lw 2 lc rgb '#CC79A7' title 'hill_climb', \
      0.362 with lines dt 2 lw 1 lc rgb 'gray40' title 'policy_gradient''s final level'

@@ -1,0 +1,6 @@
+policy:
+  slowdown_dist: 173.01467409648356
+  slowdown_factor: 0.6995557102669867
+  capture_angle: 3.3702925150199947
+  capture_dist: 108.49926708675484
+  turn_cutoff: 123.20085295179383
