@@ -1,32 +1,18 @@
 // scripts/acquisition_attempts.py on hand-made trial records and a hand-made trace.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <string>
 
 #include "../layered/run_fixture.hpp"
+#include "run_script.hpp"
 
 namespace laylearn {
 namespace {
 
-struct ScriptRun {
-  int status = -1;
-  std::string out;
-};
+using testing::ScriptRun;
 
 ScriptRun run_script(const std::string& args) {
-  const std::string cmd = "python3 " + std::string(LAYLEARN_SOURCE_DIR) +
-                          "/scripts/acquisition_attempts.py " + args + " 2>/dev/null";
-  ScriptRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int raw = ::pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
+  return testing::run_script("acquisition_attempts.py", args);
 }
 
 std::string record(bool success, double percept_deg, double true_deg, double true_mm, bool edge) {
@@ -42,10 +28,10 @@ class AcquisitionAttemptsScript : public testing::TempDirTest {};
 TEST_F(AcquisitionAttemptsScript, TabulatesSuccessPerAttemptByTheAngleError) {
   // Four attempts and a time-out. Angle errors 2, 7, 25 and 3 deg; the first three with the
   // blob cut by the image edge.
-  const auto f = write("r.jsonl", record(true, 12, 10, 70, true) + record(true, -3, 4, 72, true) +
-                                      record(false, 15, -10, 95, true) +
-                                      record(false, 1, -2, 66, false) +
-                                      "{\"success\":false,\"attempted\":false}\n");
+  const auto f =
+      write("r.jsonl", record(true, 12, 10, 70, true) + record(true, -3, 4, 72, true) +
+                           record(false, 15, -10, 95, true) + record(false, 1, -2, 66, false) +
+                           "{\"success\":false,\"attempted\":false}\n");
   const ScriptRun r = run_script(f.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("4 attempts, 2/4 = 50% captured"), std::string::npos) << r.out;
@@ -71,7 +57,8 @@ TEST_F(AcquisitionAttemptsScript, PutsTheBallInTheRobotsFrameFromATrace) {
   // Robot at the origin facing +y (heading 90 deg): a ball at world (-10, 140) is 140 mm ahead
   // and 10 mm to the left; at the verdict, at (-40, 137), 137 ahead and 40 to the left.
   auto frame = [](double bx, double by, const char* state, const char* events) {
-    return std::string("{\"t\":0,\"trial\":3,\"robot\":{\"x_mm\":0,\"y_mm\":0,\"heading_deg\":90},") +
+    return std::string(
+               "{\"t\":0,\"trial\":3,\"robot\":{\"x_mm\":0,\"y_mm\":0,\"heading_deg\":90},") +
            "\"ball\":{\"x_mm\":" + std::to_string(bx) + ",\"y_mm\":" + std::to_string(by) +
            "},\"head\":{\"tilt_deg\":-64.5,\"pan_deg\":0,\"nod_deg\":0},\"percept\":{\"seen\":true,"
            "\"angle_deg\":4.0,\"distance_mm\":120.0,\"at_image_edge\":true},\"state\":\"" +
@@ -90,9 +77,9 @@ TEST_F(AcquisitionAttemptsScript, PutsTheBallInTheRobotsFrameFromATrace) {
 TEST_F(AcquisitionAttemptsScript, BadInputExitsWithStatusTwo) {
   EXPECT_EQ(run_script((dir_ / "none.jsonl").string()).status, 2);
   EXPECT_EQ(run_script(write("bad.jsonl", "{not json\n").string()).status, 2);
-  EXPECT_EQ(run_script(write("short.jsonl", "{\"success\":true,\"attempted\":true}\n").string())
-                .status,
-            2);
+  EXPECT_EQ(
+      run_script(write("short.jsonl", "{\"success\":true,\"attempted\":true}\n").string()).status,
+      2);
   EXPECT_EQ(run_script("").status, 2);
 }
 

@@ -3,37 +3,22 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "../layered/run_fixture.hpp"
 #include "run_program.hpp"
+#include "run_script.hpp"
 
 namespace laylearn {
 namespace {
 
-struct ScriptRun {
-  int status = -1;
-  std::string out;
-};
+using testing::ScriptRun;
 
 ScriptRun run_script(const std::string& args) {
-  const std::string cmd = "python3 " + std::string(LAYLEARN_SOURCE_DIR) +
-                          "/scripts/recommendation_scores.py " + args +
-                          " --laylearn " LAYLEARN_BINARY " 2>/dev/null";
-  ScriptRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int raw = ::pclose(p);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
+  return testing::run_script("recommendation_scores.py", args + " --laylearn " LAYLEARN_BINARY);
 }
 
 // An acquisition policy with slowdown_dist `d` (the other parameters the paper's initial ones).
