@@ -17,13 +17,7 @@ import statistics
 import subprocess
 import sys
 
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
-       10: 2.228, 14: 2.145, 19: 2.093, 29: 2.045}
-
-
-def t95(df):
-    keys = sorted(k for k in T95 if k <= df)
-    return T95[keys[-1]] if keys else T95[1]
+from t_interval import t95
 
 
 def main():
