@@ -3,45 +3,32 @@
 
 Usage: scripts/recommendation_scores.py COMPARISON_DIR --learners A,B --at 192,384,768
            [--trials 120] [--seed-base 5000] [--reference policy_gradient] [--robots 2]
-           [--gait FILE] [--perception FILE] [--laylearn BIN] [--out DIR]
+           [--laylearn BIN] [--out DIR]
 
 A comparison's curve scores every recommendation on few trials (24 in docs/results/learners.md),
 too few to say whether a learner has reached another's final level at a given budget. This
 script takes, for every run seed-k of each learner in COMPARISON_DIR/runs/, the recommendation
 the run had made after T learning trials (the last iteration's `next_base` with at most T trials
 spent, iterations.jsonl) and scores it with `laylearn acquisition evaluate --trials N --seed
-SEED_BASE + k` (evaluations of 12 trials, each placing robot and ball anew). Every policy of
+SEED_BASE + k` (evaluations of 12 trials, each placing robot and ball anew), on the gait,
+perception file and mode of the comparison's task (its runs' config.yaml). Every policy of
 seed k meets the same trials, so differences between learners on a seed are paired. The
 reference learner's recommendation at its last iteration (its final policy) is always scored.
 
 Writes DIR/scores.json and DIR/scores.md (default DIR: COMPARISON_DIR/recommendation-scores) and
-keeps each evaluation's result in DIR/evaluations/ so that an interrupted run continues where
-it stopped.
+keeps each evaluation's result in DIR/evaluations/, named by the policy, seed, trials, mode and
+the gait and perception files' contents, so that an interrupted run continues where it stopped.
 """
 import argparse
 import hashlib
 import json
-import math
 import os
-import statistics
 import subprocess
 import sys
 
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
-       10: 2.228, 14: 2.145, 19: 2.093, 29: 2.045}
+import yaml
 
-
-def t95(df):
-    keys = sorted(k for k in T95 if k <= df)
-    return T95[keys[-1]] if keys else T95[1]
-
-
-def interval(xs):
-    m = statistics.mean(xs)
-    if len(xs) < 2:
-        return m, [m, m]
-    half = t95(len(xs) - 1) * statistics.stdev(xs) / math.sqrt(len(xs))
-    return m, [m - half, m + half]
+from t_interval import mean_ci95
 
 
 def shown(path, root):
@@ -75,14 +62,69 @@ def recommendations(run_dir):
     return out
 
 
+def acquisition_task(comparison_dir, run_dir, out):
+    """(gait file, perception file, mode) of the comparison's task, as `acquisition evaluate` takes them.
+
+    The run's config.yaml holds the task; its relative paths are relative to the folder of the
+    config the comparison was started with (comparison.json's `config`)."""
+    summary = os.path.join(comparison_dir, "comparison.json")
+    config = os.path.join(run_dir, "config.yaml")
+    try:
+        with open(summary) as f:
+            config_dir = os.path.dirname(json.load(f)["config"])
+        with open(config) as f:
+            task = yaml.safe_load(f)["task"]
+    except OSError as e:
+        fail(f"{e.filename}: no such file (comparison.json is written when a learner has finished)")
+    except (ValueError, KeyError, TypeError, yaml.YAMLError) as e:
+        fail(f"{summary} or {config}: expected a comparison's summary and a run's config, found {e!r}")
+    if task.get("name") != "ball_acquisition":
+        fail(f"{config}: task.name: expected ball_acquisition, found {task.get('name')!r}")
+    # The limit `acquisition evaluate` applies (BallAcquisitionSettings' default).
+    if float(task.get("time_limit_s", 60)) != 60:
+        fail(f"{config}: task.time_limit_s: expected 60 (what acquisition evaluate uses), "
+             f"found {task['time_limit_s']!r}")
+    if "perception" not in task:
+        fail(f"{config}: task.perception: expected a perception file (acquisition evaluate needs one), found none")
+
+    def resolved(p):
+        return p if os.path.isabs(p) else os.path.join(config_dir, p)
+
+    gait = task.get("gait")
+    if isinstance(gait, dict):  # written inline: a gait file for `--gait`
+        gait_file = os.path.join(out, "gait.yaml")
+        with open(gait_file, "w") as f:
+            f.write("policy:\n" + "".join(f"  {k}: {float(v)!r}\n" for k, v in gait.items()))
+    elif isinstance(gait, str):
+        gait_file = resolved(gait)
+    else:
+        fail(f"{config}: task.gait: expected a gait file or the gait inline, found {gait!r}")
+    perception = resolved(str(task["perception"]))
+    for key, path in (("gait", gait_file), ("perception", perception)):
+        if not os.path.isfile(path):
+            fail(f"{config}: task.{key}: expected an existing file, found '{path}', which does not exist")
+    return gait_file, perception, str(task.get("mode", "continuous"))
+
+
 def at_budget(recs, t):
     chosen = [p for spent, p in recs if spent <= t]
     return chosen[-1]
 
 
-def evaluate(a, policy, seed, cache_dir):
+def evaluation_key(policy_text, seed, trials, task):
+    """Names a kept evaluation: the policy, seed and trials, the gait's and perception's contents, the mode."""
+    gait, perception, mode = task
+    h = hashlib.sha256(f"{policy_text}|{seed}|{trials}|{mode}|".encode())
+    for path in (gait, perception):
+        with open(path, "rb") as f:
+            h.update(hashlib.sha256(f.read()).digest())
+    return h.hexdigest()[:16]
+
+
+def evaluate(a, task, policy, seed, cache_dir):
+    gait, perception, mode = task
     text = "policy:\n" + "".join(f"  {k}: {float(v)!r}\n" for k, v in policy.items())
-    key = hashlib.sha256(f"{text}|{seed}|{a.trials}|{a.gait}|{a.perception}".encode()).hexdigest()[:16]
+    key = evaluation_key(text, seed, a.trials, task)
     result = os.path.join(cache_dir, f"{key}.json")
     if os.path.isfile(result):
         with open(result) as f:
@@ -90,8 +132,8 @@ def evaluate(a, policy, seed, cache_dir):
     policy_file = os.path.join(cache_dir, f"{key}.yaml")
     with open(policy_file, "w") as f:
         f.write(text)
-    cmd = [a.laylearn, "acquisition", "evaluate", "--policy", policy_file, "--gait", a.gait,
-           "--perception", a.perception, "--trials", str(a.trials), "--seed", str(seed),
+    cmd = [a.laylearn, "acquisition", "evaluate", "--policy", policy_file, "--gait", gait,
+           "--perception", perception, "--mode", mode, "--trials", str(a.trials), "--seed", str(seed),
            "--robots", str(a.robots), "--json"]
     res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode != 0:
@@ -116,8 +158,6 @@ def main():
     ap.add_argument("--seed-base", type=int, default=5000)
     ap.add_argument("--reference", default="policy_gradient")
     ap.add_argument("--robots", type=int, default=2)
-    ap.add_argument("--gait", default=os.path.join(root, "configs", "gait-learned.yaml"))
-    ap.add_argument("--perception", default=os.path.join(root, "configs", "perception.yaml"))
     ap.add_argument("--laylearn", default=os.path.join(root, "build", "release", "src", "cli", "laylearn"))
     ap.add_argument("--out")
     a = ap.parse_args()
@@ -147,6 +187,7 @@ def main():
     # Every run's log is read before anything is evaluated, so bad input costs no robot time.
     recs_of = {(learner, k): recommendations(os.path.join(runs_root, learner, f"seed-{k}"))
                for learner in learners for k in common}
+    task = acquisition_task(a.comparison_dir, os.path.join(runs_root, a.reference, f"seed-{common[0]}"), out)
     scores = {}  # learner -> budget -> seed -> success rate
     for learner in learners:
         scores[learner] = {}
@@ -154,7 +195,7 @@ def main():
             recs = recs_of[(learner, k)]
             wanted = budgets + ([recs[-1][0]] if learner == a.reference else [])
             for t in wanted:
-                r = evaluate(a, at_budget(recs, t), a.seed_base + k, cache)
+                r = evaluate(a, task, at_budget(recs, t), a.seed_base + k, cache)
                 scores[learner].setdefault(t, {})[k] = r["success_rate"]
                 print(f"{learner} seed {k} at {t} trials: {r['success_rate']:.3f}", file=sys.stderr)
 
@@ -162,7 +203,8 @@ def main():
     ref = scores[a.reference][ref_final_t]
     summary = {"comparison": a.comparison_dir, "trials": a.trials, "seed_base": a.seed_base,
                "seeds": common, "reference": a.reference, "reference_final_trials": ref_final_t,
-               "gait": shown(a.gait, root), "perception": shown(a.perception, root), "learners": {}}
+               "gait": shown(task[0], root), "perception": shown(task[1], root), "mode": task[2],
+               "learners": {}}
     lines = [f"Each recommendation on {a.trials} fresh trials (evaluations of 12, `laylearn acquisition evaluate "
              f"--seed {a.seed_base}+k` for run seed k, the same trials for every policy of a seed); seeds "
              f"{', '.join(map(str, common))}. Difference: against {a.reference}'s final recommendation "
@@ -175,8 +217,8 @@ def main():
         for t in sorted(scores[learner]):
             xs = [scores[learner][t][k] for k in common]
             diff = [scores[learner][t][k] - ref[k] for k in common]
-            m, ci = interval(xs)
-            dm, dci = interval(diff)
+            m, ci = mean_ci95(xs)
+            dm, dci = mean_ci95(diff)
             summary["learners"][learner][str(t)] = {"per_seed": xs, "mean": m, "ci95": ci,
                                                     "minus_reference_final": {"mean": dm, "ci95": dci}}
             lines.append(f"| {learner} | {t} | {m:.3f} | [{ci[0]:.3f}, {ci[1]:.3f}] | "

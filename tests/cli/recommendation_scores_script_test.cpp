@@ -50,9 +50,18 @@ class RecommendationScoresScript : public testing::TempDirTest {
  protected:
   // runs/LEARNER/seed-1 with three iterations of 2 policies x 2 trials: the recommendations are
   // slowdown_dist d0 (0 trials), d1 (4), d2 (8), d3 (12).
-  void add_run(const std::string& learner, double d0, double d1, double d2, double d3) const {
+  // The task is configs/acquisition.yaml's, its paths relative to configs/ (comparison.json's
+  // `config` names the config the comparison was started with).
+  void add_run(const std::string& learner, double d0, double d1, double d2, double d3,
+               const std::string& task =
+                   "{name: ball_acquisition, gait: gait-learned.yaml, "
+                   "mode: continuous, perception: perception.yaml}") const {
     const auto run = dir_ / "cmp" / "runs" / learner / "seed-1";
     std::filesystem::create_directories(run);
+    write("cmp/comparison.json",
+          nlohmann::json{{"config", std::string(LAYLEARN_SOURCE_DIR) + "/configs/acquisition.yaml"}}
+              .dump());
+    write("cmp/runs/" + learner + "/seed-1/config.yaml", "task: " + task + "\n");
     write("cmp/runs/" + learner + "/seed-1/iterations.jsonl",
           iteration(0, d0, d1, 2, 2) + iteration(1, d1, d2, 2, 2) + iteration(2, d2, d3, 2, 2));
     write("cmp/runs/" + learner + "/seed-1/result.yaml", "policy: {}\n");
@@ -123,6 +132,14 @@ TEST_F(RecommendationScoresScript, BadInputExitsWithStatusTwo) {
   add_run("policy_gradient", 200, 210, 220, 230);
   add_run("bayes_opt", 200, 500, 600, 700);
   EXPECT_EQ(run_script(args("four")).status, 2);
+  // A task `acquisition evaluate` cannot run as the comparison did.
+  add_run("policy_gradient", 200, 210, 220, 230,
+          "{name: ball_acquisition, gait: gait-learned.yaml, time_limit_s: 30, "
+          "perception: perception.yaml}");
+  EXPECT_EQ(run_script(args("4")).status, 2);
+  add_run("policy_gradient", 200, 210, 220, 230, "{name: bernoulli}");
+  EXPECT_EQ(run_script(args("4")).status, 2);
+  add_run("policy_gradient", 200, 210, 220, 230);
   write("cmp/runs/bayes_opt/seed-1/iterations.jsonl", "{not json\n");
   EXPECT_EQ(run_script(args("4")).status, 2);
   // Refused before any trial ran: the reference learner's good runs were not scored either.
