@@ -145,6 +145,20 @@ std::string ConfigNode::as_string() const {
   return node_.Scalar();
 }
 
+std::filesystem::path ConfigNode::as_path(const std::filesystem::path& dir) const {
+  const std::filesystem::path p(as_string());
+  return p.is_absolute() ? p : dir / p;
+}
+
+std::filesystem::path ConfigNode::as_existing_file(const std::filesystem::path& dir,
+                                                   const std::string& expected) const {
+  std::filesystem::path p = as_path(dir);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec))
+    fail(expected, "'" + p.string() + "', which does not exist");
+  return p;
+}
+
 bool ConfigNode::as_bool() const {
   if (!node_.IsScalar()) fail("true or false");
   try {

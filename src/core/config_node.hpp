@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -40,6 +41,12 @@ class ConfigNode {
   std::int64_t as_int() const;
   std::string as_string() const;
   bool as_bool() const;
+  // A string naming a file: relative paths are taken relative to `dir`.
+  std::filesystem::path as_path(const std::filesystem::path& dir) const;
+  // The same, and it must name an existing regular file: otherwise fails with `expected` and
+  // the resolved path as what was found.
+  std::filesystem::path as_existing_file(const std::filesystem::path& dir,
+                                         const std::string& expected) const;
 
   // Convenience: an optional key with a default.
   double get_double(std::string_view key, double fallback) const;

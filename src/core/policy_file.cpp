@@ -51,13 +51,9 @@ PolicySetting read_policy_setting(const ConfigNode& setting,
   if (!setting.is_scalar()) {
     setting.fail("a policy file's path or the policy inline, a map {parameter: value}");
   }
-  std::filesystem::path file = setting.as_string();
-  if (file.is_relative()) file = config_dir / file;
-  if (!std::filesystem::is_regular_file(file)) {
-    setting.fail("an existing policy file (relative to " + config_dir.string() +
-                     " or absolute) or the policy inline, a map {parameter: value}",
-                 "'" + file.string() + "', which does not exist");
-  }
+  const std::filesystem::path file = setting.as_existing_file(
+      config_dir, "an existing policy file (relative to " + config_dir.string() +
+                      " or absolute) or the policy inline, a map {parameter: value}");
   const ConfigNode root = ConfigNode::load_file(file.string());
   root.expect_map();
   const ConfigNode policy = root.at("policy");

@@ -25,8 +25,8 @@ ParameterSpace read_space(const ConfigNode& root, const std::filesystem::path& d
   }
   if (inline_space) return ParameterSpace::from_config(*inline_space);
   if (!space_file) root.fail("a key 'space' (a list of dimensions) or 'space_file'", "neither");
-  std::filesystem::path p = space_file->as_string();
-  if (p.is_relative()) p = dir / p;
+  const std::filesystem::path p = space_file->as_existing_file(
+      dir, "an existing parameter space file (relative to the config)");
   return ParameterSpace::from_config(ConfigNode::load_file(p.string()));
 }
 

@@ -79,13 +79,8 @@ ReproducePlan read_reproduce_plan(const fs::path& file, std::optional<std::uint6
   plan.file = file;
   plan.sizes = read_sizes(root.at("evaluations"));
   const ConfigNode stack_node = root.at("stack");
-  plan.stack = stack_node.as_string();
-  if (plan.stack.is_relative()) plan.stack = file.parent_path() / plan.stack;
-  std::error_code ec;
-  if (!fs::is_regular_file(plan.stack, ec)) {
-    stack_node.fail("an experiment file (relative to the plan's folder)",
-                    "'" + plan.stack.string() + "', which does not exist");
-  }
+  plan.stack = stack_node.as_existing_file(file.parent_path(),
+                                           "an experiment file (relative to the plan's folder)");
   // Each gait's pair is read from the file anew, so the six layers share no YAML tree (a task
   // node is written in place when a lower result is handed over). The three gait layers come
   // first, then the three acquisition layers: any bottom-up order gives the same results (a

@@ -12,15 +12,6 @@
 #include "tasks/acquisition_worker.hpp"
 
 namespace laylearn {
-namespace {
-
-std::filesystem::path resolve(const std::filesystem::path& dir, const std::string& file) {
-  const std::filesystem::path p(file);
-  return p.is_absolute() ? p : dir / p;
-}
-
-}  // namespace
-
 std::string acquisition_space_path() {
   return (std::filesystem::path(configs_dir()) / "acquisition-space.yaml").string();
 }
@@ -108,10 +99,8 @@ BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
   if (!(s.near_wall_mm >= 0 && s.near_wall_mm <= 1500))
     node.at("near_wall_mm").fail("a distance in [0, 1500] mm");
   if (auto p = node.get("perception")) {
-    const std::filesystem::path pp = resolve(config_dir, p->as_string());
-    if (!std::filesystem::is_regular_file(pp)) {
-      p->fail("an existing perception config file", "'" + pp.string() + "', which does not exist");
-    }
+    const std::filesystem::path pp =
+        p->as_existing_file(config_dir, "an existing perception config file");
     s.perception = load_perception_config(pp.string());
   }
   return s;

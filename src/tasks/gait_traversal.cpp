@@ -180,13 +180,15 @@ TraversalSettings read_traversal_settings(const ConfigNode& node, const std::fil
   s.start_noise_mm = non_negative("start_noise_mm", s.start_noise_mm);
   s.start_noise_deg = non_negative("start_noise_deg", s.start_noise_deg);
   s.filter_tau_s = positive("filter_tau_s", s.filter_tau_s);
-  const auto resolve = [&](const std::string& p) {
-    const std::filesystem::path path(p);
-    return (path.is_absolute() ? path : config_dir / path).string();
-  };
-  if (node.has("scene")) s.scene = resolve(node.at("scene").as_string());
+  if (node.has("scene")) {
+    s.scene = node.at("scene").as_existing_file(config_dir, "an existing MJCF scene file").string();
+  }
   const std::string perception =
-      node.has("perception") ? resolve(node.at("perception").as_string()) : configs_dir() + "/perception.yaml";
+      node.has("perception")
+          ? node.at("perception")
+                .as_existing_file(config_dir, "an existing perception config file")
+                .string()
+          : configs_dir() + "/perception.yaml";
   s.localisation = load_perception_config(perception).localisation;
   return s;
 }

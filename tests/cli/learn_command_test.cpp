@@ -188,7 +188,9 @@ TEST_F(LearnCommand, RefusesBadInputWithStatusTwoAMessageAndNoOutputDirectory) {
         "neither"}},
       {"missing space file",
        space_file_config,
-       {"nowhere.yaml: expected a readable file, found no such file"}},
+       {"c.yaml:4: key 'space_file': expected an existing parameter space file (relative to the "
+        "config), found '",
+        "nowhere.yaml', which does not exist"}},
       {"space and space_file",
        replace("space:", "space_file: nowhere.yaml\nspace:"),
        {"c.yaml:4: key 'space_file': expected either space or space_file, not both, found both"}},

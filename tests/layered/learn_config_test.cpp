@@ -80,6 +80,10 @@ TEST_F(LearnConfigTest, RefusesMissingPiecesNamingTheKey) {
   EXPECT_EQ(error_of("task: {name: q}\nspace: [{name: x, initial: 0, increment: 1, lower: 0, upper: 1}]\n" + rest +
                      "final_trials: 0\n"),
             ":6: key 'final_trials': expected a whole number from 1 to 1000000, found '0'");
+  EXPECT_EQ(error_of("task: {name: q}\nspace_file: nowhere.yaml\n" + rest),
+            ":2: key 'space_file': expected an existing parameter space file (relative to the "
+            "config), found '" +
+                (dir_ / "nowhere.yaml").string() + "', which does not exist");
 }
 
 }  // namespace

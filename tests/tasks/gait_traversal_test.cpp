@@ -78,6 +78,19 @@ TEST(GaitTraversal, RefusesBadSettings) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("turnaround_mm"), std::string::npos) << e.what();
   }
+  for (const std::string key : {"perception", "scene"}) {
+    try {
+      task("{name: gait_traversal, " + key + ": no-such-file.yaml}");
+      FAIL() << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("key '" + key + "': expected an existing"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("no-such-file.yaml', which does not exist"),
+                std::string::npos)
+          << e.what();
+    }
+  }
   const ParameterSpace small({{"x", "", 0, 1, -1, 1}});
   EXPECT_THROW(make_gait_traversal(ConfigNode::parse("{name: gait_traversal}", "t.yaml"), small, "."), InputError);
 }
