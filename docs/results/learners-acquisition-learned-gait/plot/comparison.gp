@@ -16,4 +16,8 @@ plot 'policy_gradient.dat' using 1:3:4 with filledcurves lc rgb '#0072B2' notitl
      'bayes_opt.dat' using 1:2 with lines lw 2 lc rgb '#009E73' title 'bayes_opt', \
      'hill_climb.dat' using 1:3:4 with filledcurves lc rgb '#CC79A7' notitle, \
      'hill_climb.dat' using 1:2 with lines lw 2 lc rgb '#CC79A7' title 'hill_climb', \
+     'nelder_mead.dat' using 1:3:4 with filledcurves lc rgb '#E69F00' notitle, \
+     'nelder_mead.dat' using 1:2 with lines lw 2 lc rgb '#E69F00' title 'nelder_mead', \
+     'genetic.dat' using 1:3:4 with filledcurves lc rgb '#56B4E9' notitle, \
+     'genetic.dat' using 1:2 with lines lw 2 lc rgb '#56B4E9' title 'genetic', \
      0.362 with lines dt 2 lw 1 lc rgb 'gray40' title 'policy_gradient''s final level'
