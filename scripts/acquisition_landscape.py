@@ -23,6 +23,8 @@ import os
 import subprocess
 import sys
 
+from policy_file import policy_text
+
 DEFAULT_POINTS = [
     "200 0.8 15 110 90",  # the initial policy (Table III)
     "200 0.8 15 100 90", "200 0.8 15 120 90", "200 0.8 15 130 90", "200 0.8 15 140 90",
@@ -71,7 +73,7 @@ def measure(args, values):
     name = point_name(values)
     policy = os.path.join(args.out, name + ".yaml")
     with open(policy, "w") as f:
-        f.write("policy:\n" + "".join(f"  {n}: {v}\n" for n, v in zip(NAMES, values)))
+        f.write(policy_text(dict(zip(NAMES, values))))
     summary = os.path.join(args.out, name + ".json")
     cmd = [args.laylearn, "acquisition", "evaluate", "--policy", policy, "--gait", args.gait,
            "--trials", str(args.trials), "--seed", str(args.seed), "--robots", str(args.robots),

@@ -17,6 +17,7 @@ import statistics
 import subprocess
 import sys
 
+from policy_file import policy_text
 from t_interval import t95
 
 
@@ -37,7 +38,7 @@ def main():
     for i, base in bases:
         path = os.path.join(out_dir, f"base-{i:03d}.yaml")
         with open(path, "w") as f:
-            f.write("policy:\n" + "".join(f"  {k}: {repr(float(v))}\n" for k, v in base.items()))
+            f.write(policy_text(base))
         res = subprocess.run([a.laylearn, "gait", "traverse", "--gait", path, "--traversals", str(a.traversals),
                               "--seed", str(a.seed + i), "--robots", str(a.robots), "--json"],
                              check=True, capture_output=True, text=True)

@@ -28,6 +28,7 @@ import sys
 
 import yaml
 
+from policy_file import policy_text
 from t_interval import mean_ci95
 
 
@@ -94,7 +95,7 @@ def acquisition_task(comparison_dir, run_dir, out):
     if isinstance(gait, dict):  # written inline: a gait file for `--gait`
         gait_file = os.path.join(out, "gait.yaml")
         with open(gait_file, "w") as f:
-            f.write("policy:\n" + "".join(f"  {k}: {float(v)!r}\n" for k, v in gait.items()))
+            f.write(policy_text(gait))
     elif isinstance(gait, str):
         gait_file = resolved(gait)
     else:
@@ -123,7 +124,7 @@ def evaluation_key(policy_text, seed, trials, task):
 
 def evaluate(a, task, policy, seed, cache_dir):
     gait, perception, mode = task
-    text = "policy:\n" + "".join(f"  {k}: {float(v)!r}\n" for k, v in policy.items())
+    text = policy_text(policy)
     key = evaluation_key(text, seed, a.trials, task)
     result = os.path.join(cache_dir, f"{key}.json")
     if os.path.isfile(result):
