@@ -25,7 +25,31 @@ TEST_P(ShippedConfig, ReadsAndBuildsItsTaskAndLearner) {
 
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedConfig,
                          ::testing::Values("quadratic.yaml", "bernoulli.yaml", "gait.yaml", "gait-demo.yaml",
-                                           "acquisition.yaml", "acquisition-initial-gait.yaml"));
+                                           "acquisition.yaml", "acquisition-initial-gait.yaml",
+                                           "acquisition-wide.yaml"));
+
+// configs/acquisition-wide.yaml is configs/acquisition.yaml with every increment three times Table
+// II's: the same task, learner, trials and budget, the same initial policy and bounds.
+TEST(ShippedConfig, TheWideAcquisitionConfigDiffersOnlyInItsIncrements) {
+  const std::string dir = std::string(LAYLEARN_SOURCE_DIR) + "/configs/";
+  const LearnConfig paper = read_learn_config(dir + "acquisition.yaml");
+  const LearnConfig wide = read_learn_config(dir + "acquisition-wide.yaml");
+  EXPECT_EQ(to_yaml_text(wide.task.yaml()), to_yaml_text(paper.task.yaml()));
+  EXPECT_EQ(to_yaml_text(wide.learner.yaml()), to_yaml_text(paper.learner.yaml()));
+  EXPECT_EQ(wide.seed, paper.seed);
+  EXPECT_EQ(wide.final_trials, paper.final_trials);
+  EXPECT_EQ(wide.trials_per_policy, paper.trials_per_policy);
+  EXPECT_EQ(wide.budget.iterations, paper.budget.iterations);
+  ASSERT_EQ(wide.space.size(), paper.space.size());
+  for (std::size_t i = 0; i < paper.space.size(); ++i) {
+    const Dimension &p = paper.space[i], &w = wide.space[i];
+    EXPECT_EQ(w.name, p.name);
+    EXPECT_EQ(w.initial, p.initial) << p.name;
+    EXPECT_EQ(w.lower, p.lower) << p.name;
+    EXPECT_EQ(w.upper, p.upper) << p.name;
+    EXPECT_NEAR(w.increment, 3 * p.increment, 1e-12) << p.name;
+  }
+}
 
 TEST(ShippedConfig, TheGaitConfigIsThePapersLayerOne) {
   const LearnConfig c = read_learn_config(std::string(LAYLEARN_SOURCE_DIR) + "/configs/gait.yaml");
