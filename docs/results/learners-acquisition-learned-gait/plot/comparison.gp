@@ -20,4 +20,6 @@ plot 'policy_gradient.dat' using 1:3:4 with filledcurves lc rgb '#0072B2' notitl
      'nelder_mead.dat' using 1:2 with lines lw 2 lc rgb '#E69F00' title 'nelder_mead', \
      'genetic.dat' using 1:3:4 with filledcurves lc rgb '#56B4E9' notitle, \
      'genetic.dat' using 1:2 with lines lw 2 lc rgb '#56B4E9' title 'genetic', \
+     'random_search.dat' using 1:3:4 with filledcurves lc rgb '#000000' notitle, \
+     'random_search.dat' using 1:2 with lines lw 2 lc rgb '#000000' title 'random_search', \
      0.362 with lines dt 2 lw 1 lc rgb 'gray40' title 'policy_gradient''s final level'

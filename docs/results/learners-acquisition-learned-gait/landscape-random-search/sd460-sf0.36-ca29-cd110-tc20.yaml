@@ -1,0 +1,6 @@
+policy:
+  slowdown_dist: 460.0
+  slowdown_factor: 0.36
+  capture_angle: 29.0
+  capture_dist: 110.0
+  turn_cutoff: 20.0
