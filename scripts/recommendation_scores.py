@@ -112,10 +112,10 @@ def at_budget(recs, t):
     return chosen[-1]
 
 
-def evaluation_key(policy_text, seed, trials, task):
-    """Names a kept evaluation: the policy, seed and trials, the gait's and perception's contents, the mode."""
+def evaluation_key(text, seed, trials, task):
+    """Names a kept evaluation: the policy file's text, seed and trials, the gait's and perception's contents, the mode."""
     gait, perception, mode = task
-    h = hashlib.sha256(f"{policy_text}|{seed}|{trials}|{mode}|".encode())
+    h = hashlib.sha256(f"{text}|{seed}|{trials}|{mode}|".encode())
     for path in (gait, perception):
         with open(path, "rb") as f:
             h.update(hashlib.sha256(f.read()).digest())
