@@ -2,6 +2,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.
 add_executable(laylearn
   main.cpp
   acquisition_command.cpp
+  backend_options.cpp
   compare_command.cpp
   gait_command.cpp
   learn_command.cpp

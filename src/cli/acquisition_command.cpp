@@ -1,7 +1,7 @@
 // laylearn acquisition evaluate [--policy FILE] --gait FILE --trials N [--seed K] [--robots R]
 //                               [--mode continuous|reset] [--trace FILE [--trace-bodies camera|servo]] [--trials-out FILE]
 //                               [--perception FILE] [--capture FILE]
-//                               [--json]
+//                               [--json] [--backend threads|command|mpi ...]
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -20,7 +20,9 @@
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/stats.hpp"
-#include "eval/evaluator.hpp"
+#include "cli/backend_options.hpp"
+#include "eval/measurement.hpp"
+#include "tasks/task_registry.hpp"
 #include "robot/gait_file.hpp"
 #include "robot/perception_config.hpp"
 #include "tasks/acquisition_summary.hpp"
@@ -38,6 +40,7 @@ struct EvaluateOptions {
   int trials = 0, robots = 1;
   std::uint64_t seed = 1;
   bool json = false;
+  BackendOverride backend;
 };
 
 void evaluate(const EvaluateOptions& o) {
@@ -49,13 +52,11 @@ void evaluate(const EvaluateOptions& o) {
   const std::string policy_path = o.policy ? *o.policy : initial_acquisition_path();
   const ParameterSpace& space = acquisition_space();
   const Policy policy = read_policy_file(policy_path, space);
-  BallAcquisitionSettings s;
   if (!std::filesystem::is_regular_file(o.gait)) {
     throw InputError("", "--gait", "an existing gait file",
                      quote_input(o.gait, 300) + ", which does not exist");
   }
-  s.gait = read_gait_file(o.gait);
-  s.mode = o.mode == "reset" ? AcquisitionMode::reset : AcquisitionMode::continuous;
+  read_gait_file(o.gait);  // checked here, so that an error names the gait file
   const std::string perception_path =
       o.perception ? *o.perception
                    : (std::filesystem::path(configs_dir()) / "perception.yaml").string();
@@ -63,13 +64,15 @@ void evaluate(const EvaluateOptions& o) {
     throw InputError("", "--perception", "an existing perception file",
                      quote_input(perception_path, 300) + ", which does not exist");
   }
-  s.perception = load_perception_config(perception_path);
+  load_perception_config(perception_path);
+  std::optional<ConfigNode> capture;
   if (o.capture) {
     if (!std::filesystem::is_regular_file(*o.capture)) {
       throw InputError("", "--capture", "an existing file of capture settings",
                        quote_input(*o.capture, 300) + ", which does not exist");
     }
-    s.behaviour.capture = read_capture_settings(ConfigNode::load_file(*o.capture));
+    capture = ConfigNode::load_file(*o.capture);
+    read_capture_settings(*capture);  // checked here, so that the error names the file
   }
   if (o.trials_out) {
     const std::filesystem::path folder =
@@ -79,7 +82,23 @@ void evaluate(const EvaluateOptions& o) {
                        quote_input(*o.trials_out, 300) + ", whose folder does not exist");
     }
   }
-  BallAcquisition task(space, s);
+  const BackendConfig backend = apply_backend_override(BackendConfig{}, o.backend);
+  if (o.trace && backend.kind != BackendKind::threads) {
+    throw InputError("", "--trace", "the threads backend (traces are recorded in this process)",
+                     "the " + backend_name(backend.kind) + " backend");
+  }
+  // The task as a config node, so that robot processes build the same task: the files by
+  // absolute path, the capture settings inline.
+  YAML::Node task_yaml(YAML::NodeType::Map);
+  task_yaml["name"] = "ball_acquisition";
+  task_yaml["gait"] = std::filesystem::absolute(o.gait).lexically_normal().string();
+  task_yaml["mode"] = o.mode;
+  task_yaml["perception"] = std::filesystem::absolute(perception_path).lexically_normal().string();
+  if (capture) task_yaml["capture"] = YAML::Clone(capture->yaml());
+  const ConfigNode task_node(task_yaml, std::make_shared<const std::string>("<acquisition evaluate>"),
+                             "task");
+  const std::unique_ptr<Task> made = make_task(task_node, space, std::filesystem::current_path());
+  auto& task = dynamic_cast<BallAcquisition&>(*made);
   task.set_tracing(o.trace.has_value());
   task.set_body_trace(body_rate);
   std::filesystem::path trace_tmp;
@@ -91,15 +110,12 @@ void evaluate(const EvaluateOptions& o) {
       throw InputError("", "--trace", "a file that can be written", quote_input(*o.trace, 300));
   }
 
-  // Evaluations of 12 trials, seeded by their index, so the result is the same for any --robots.
-  std::vector<EvalJob> jobs;
-  const Seed root = Seed(o.seed).child("evaluate");
-  for (int done = 0, j = 0; done < o.trials; ++j) {
-    const int n = std::min(kTrialsPerEvaluation, o.trials - done);
-    jobs.push_back({policy, n, root.child(static_cast<std::uint64_t>(j))});
-    done += n;
-  }
-  ThreadEvaluator evaluator(task, o.robots);
+  // Evaluations of 12 trials, seeded by their index, so the result is the same for any --robots
+  // and any backend.
+  const std::vector<EvalJob> jobs = fresh_trial_jobs(policy, o.trials, kTrialsPerEvaluation,
+                                                     Seed(o.seed).child("evaluate"));
+  MeasuringRobots robots(task, backend, task_node, std::filesystem::current_path(), o.robots,
+                         &std::cerr);
   // Progress on stderr, a line as each evaluation of 12 finishes (in the order they finish).
   std::vector<int> finished_trials(jobs.size(), 0);
   std::size_t evaluations_done = 0;
@@ -113,7 +129,7 @@ void evaluate(const EvaluateOptions& o) {
                 << "/" << o.trials << " trials, " << captures_so_far << " captures" << std::endl;
     }
   };
-  const std::vector<EvalResult> results = evaluator.evaluate(jobs, progress);
+  const std::vector<EvalResult> results = robots.measure(jobs, progress);
 
   AcquisitionSummary summary;
   std::string trial_lines;
@@ -194,7 +210,13 @@ void add_acquisition_commands(CLI::App& app) {
   cmd->add_option("--trials-out", o->trials_out,
                   "Write one JSON line per trial: its outcome and what the robot measured");
   cmd->add_flag("--json", o->json, "Print the result as JSON");
-  cmd->callback([o] { evaluate(*o); });
+  add_backend_options(*cmd, o->backend);
+  cmd->callback([o] {
+    // Under mpirun every rank runs this command: rank 0 measures, the others are robots.
+    bool served = false;
+    const std::unique_ptr<MpiSession> mpi = start_mpi(served);
+    if (!served) evaluate(*o);
+  });
 }
 
 }  // namespace laylearn::cli

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
 #include "layered/comparison.hpp"
 
@@ -20,6 +21,7 @@ void add_compare_command(CLI::App& app) {
     std::optional<std::int64_t> budget_trials;
     std::optional<int> robots, final_trials, curve_trials, measure_blocks;
     bool resume = false;
+    BackendOverride backend;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config,
@@ -45,6 +47,7 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--learners-config", opt->learners_config,
                   "A YAML list of learner settings ({name: LEARNER, ...}), used for those named");
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted comparison in --out");
+  add_backend_options(*cmd, opt->backend);
   cmd->callback([opt] {
     CompareRequest request{.config = opt->config,
                            .learners = split_learner_list(opt->learners),
@@ -56,8 +59,13 @@ void add_compare_command(CLI::App& app) {
                            .curve_trials = opt->curve_trials,
                            .measure_blocks = opt->measure_blocks,
                            .learners_config = std::nullopt,
-                           .resume = opt->resume};
+                           .resume = opt->resume,
+                           .backend = opt->backend};
     if (!opt->learners_config.empty()) request.learners_config = opt->learners_config;
+    // Under mpirun every rank runs this command: rank 0 compares, the others are robots.
+    bool served = false;
+    const std::unique_ptr<MpiSession> mpi = start_mpi(served);
+    if (served) return;
     const ComparisonFiles files = run_comparison(request, std::cerr);
     std::cout << "compared " << request.learners.size() << " learners x " << request.seeds
               << " seeds -> " << files.markdown.string() << ", " << files.json.string() << ", "

@@ -1,4 +1,4 @@
-// laylearn gait walk | traverse [--trace FILE [--trace-bodies camera|servo]]: judging a gait file
+// laylearn gait walk | traverse [--trace FILE [--trace-bodies camera|servo]] [--backend ...]: judging a gait file
 // on its own.
 #include <cmath>
 #include <filesystem>
@@ -12,7 +12,9 @@
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
-#include "eval/evaluator.hpp"
+#include "cli/backend_options.hpp"
+#include "eval/measurement.hpp"
+#include "tasks/task_registry.hpp"
 #include "robot/body_trace.hpp"
 #include "robot/gait_file.hpp"
 #include "robot/walk_measure.hpp"
@@ -57,6 +59,7 @@ struct TraverseOptions {
   int traversals = 3, robots = 1;
   std::uint64_t seed = 0;
   bool json = false;
+  BackendOverride backend;
 };
 
 void traverse(const TraverseOptions& o) {
@@ -67,8 +70,13 @@ void traverse(const TraverseOptions& o) {
     throw InputError("", "--trace-bodies", "--trace FILE with it", "--trace-bodies alone");
   const ParameterSpace& space = gait_space();
   const GaitParams gait = read_gait_file(o.gait);
+  const BackendConfig backend = apply_backend_override(BackendConfig{}, o.backend);
+  if (o.trace && backend.kind != BackendKind::threads) {
+    throw InputError("", "--trace", "the threads backend (traces are recorded in this process)",
+                     "the " + backend_name(backend.kind) + " backend");
+  }
   const ConfigNode node = ConfigNode::parse("{name: gait_traversal}", "<gait traverse>");
-  const auto task = make_gait_traversal(node, space, configs_dir());
+  const auto task = make_task(node, space, configs_dir());
   auto& traversal = dynamic_cast<GaitTraversalTask&>(*task);
   traversal.set_tracing(o.trace.has_value(), body_rate);
   std::filesystem::path trace_tmp;
@@ -80,11 +88,10 @@ void traverse(const TraverseOptions& o) {
       throw InputError("", "--trace", "a file that can be written", "'" + *o.trace + "'");
   }
   // Evaluations of 3 traversals, as in learning; evaluation j seeded from Seed(K).child("traverse").child(j).
-  std::vector<EvalJob> jobs;
-  for (int left = o.traversals, j = 0; left > 0; left -= 3, ++j)
-    jobs.push_back({gait.to_policy(space), std::min(3, left), Seed(o.seed).child("traverse").child(static_cast<std::uint64_t>(j))});
-  ThreadEvaluator eval(*task, o.robots);
-  const auto results = eval.evaluate(jobs, nullptr);
+  const std::vector<EvalJob> jobs =
+      fresh_trial_jobs(gait.to_policy(space), o.traversals, 3, Seed(o.seed).child("traverse"));
+  MeasuringRobots robots(*task, backend, node, configs_dir(), o.robots, &std::cerr);
+  const auto results = robots.measure(jobs, nullptr);
   if (o.trace) {
     // The traversals numbered across the evaluations, as acquisition evaluate's trials.
     int next_trial = 0;
@@ -143,7 +150,13 @@ void add_gait_commands(CLI::App& app) {
                    "With --trace: every body's pose and the model's geometry, for the 3D replay "
                    "(off, camera: each camera frame, servo: each 8 ms frame)");
   trav->add_flag("--json", t->json, "Print JSON");
-  trav->callback([t] { traverse(*t); });
+  add_backend_options(*trav, t->backend);
+  trav->callback([t] {
+    // Under mpirun every rank runs this command: rank 0 measures, the others are robots.
+    bool served = false;
+    const std::unique_ptr<MpiSession> mpi = start_mpi(served);
+    if (!served) traverse(*t);
+  });
 }
 
 }  // namespace laylearn::cli

@@ -4,14 +4,12 @@
 #include <optional>
 #include <string>
 
+#include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/seed_option.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
-#include "eval/mpi_session.hpp"
-#include "eval/robot_server.hpp"
 #include "layered/learning_run.hpp"
-#include "tasks/task_registry.hpp"
 
 namespace laylearn::cli {
 
@@ -26,9 +24,7 @@ void add_learn_command(CLI::App& app) {
     std::optional<int> robots;
     std::optional<std::string> gait;
     bool resume = false;
-    std::optional<std::string> backend, robot_command;
-    std::optional<double> robot_time_limit_s;
-    std::optional<int> robot_tries;
+    BackendOverride backend;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config,
@@ -45,17 +41,7 @@ void add_learn_command(CLI::App& app) {
                   "The gait file the task walks on (overrides the task's `gait`; for tasks that "
                   "have one, such as ball_acquisition)");
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted run in --out");
-  cmd->add_option("--backend", opt->backend,
-                  "How trials reach robots: threads, command or mpi (overrides `backend`; "
-                  "docs/evaluator.md)");
-  cmd->add_option("--robot-command", opt->robot_command,
-                  "command backend: the shell command that starts one robot, run through /bin/sh "
-                  "-c as code (default: this program's `robot serve`)");
-  cmd->add_option("--robot-time-limit", opt->robot_time_limit_s,
-                  "command backend: seconds one evaluation may take before its robot is "
-                  "restarted");
-  cmd->add_option("--robot-tries", opt->robot_tries,
-                  "command backend: runs of one evaluation before the run stops");
+  add_backend_options(*cmd, opt->backend);
   cmd->callback([opt] {
     LearnRequest request{.config = opt->config,
                          .out = opt->out,
@@ -63,22 +49,11 @@ void add_learn_command(CLI::App& app) {
                          .robots = opt->robots,
                          .resume = opt->resume,
                          .backend = opt->backend,
-                         .robot_command = opt->robot_command,
-                         .robot_time_limit_s = opt->robot_time_limit_s,
-                         .robot_tries = opt->robot_tries,
                          .gait = opt->gait};
     // Under mpirun every rank runs this command: rank 0 learns, the others are robots.
-    std::unique_ptr<MpiSession> mpi;
-    // Started without mpirun, `--backend mpi` is refused as bad input (make_evaluator).
-    if (MpiSession::launched_by_mpirun()) {
-      mpi = std::make_unique<MpiSession>();
-      if (mpi->rank() > 0) {
-        RobotServer server(&make_task, task_names(),
-                           "laylearn-mpi-rank-" + std::to_string(mpi->rank()));
-        mpi->serve(server);
-        return;
-      }
-    }
+    bool served = false;
+    const std::unique_ptr<MpiSession> mpi = start_mpi(served);
+    if (served) return;
     const LearnSummary s = run_learning(request, std::cerr);
     std::cout << "learned in " << s.iterations << " iterations, " << s.trials << " trials, "
               << fmt_num(s.robot_seconds) << " s of robot time: score " << std::setprecision(4)

@@ -1,8 +1,10 @@
 // laylearn reproduce --out DIR [--quick | --plan FILE] [--robots R] [--seed S] [--resume]
+//                   [--backend threads|command|mpi ...]
 #include <iostream>
 #include <optional>
 #include <string>
 
+#include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/seed_option.hpp"
 #include "reproduce/plan.hpp"
@@ -20,6 +22,7 @@ void add_reproduce_command(CLI::App& app) {
     bool quick = false, resume = false;
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
+    BackendOverride backend;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--out", opt->out, "The run directory to create (or, with --resume, continue)")
@@ -33,7 +36,12 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (changes no result)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted reproduction in --out");
+  add_backend_options(*cmd, opt->backend);
   cmd->callback([opt] {
+    // Under mpirun every rank runs this command: rank 0 reproduces, the others are robots.
+    bool served = false;
+    const std::unique_ptr<MpiSession> mpi = start_mpi(served);
+    if (served) return;
     ReproduceRequest r;
     r.plan = !opt->plan.empty() ? std::filesystem::path(opt->plan)
                                 : (opt->quick ? quick_plan_path() : full_plan_path());
@@ -41,6 +49,7 @@ void add_reproduce_command(CLI::App& app) {
     r.seed = opt->seed;
     r.robots = opt->robots;
     r.resume = opt->resume;
+    r.backend = opt->backend;
     const ReproduceSummary s = run_reproduction(r, std::cerr);
     std::cout << "report: " << s.report.string() << std::endl;
   });

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/seed_option.hpp"
 #include "layered/stack.hpp"
@@ -20,6 +21,7 @@ void add_run_command(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
     bool resume = false;
+    BackendOverride backend;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config,
@@ -33,12 +35,18 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted stack in --out");
+  add_backend_options(*cmd, opt->backend);
   cmd->callback([opt] {
+    // Under mpirun every rank runs this command: rank 0 learns, the others are robots.
+    bool served = false;
+    const std::unique_ptr<MpiSession> mpi = start_mpi(served);
+    if (served) return;
     const StackSummary s = run_stack({.config = opt->config,
                                       .out = opt->out,
                                       .seed = opt->seed,
                                       .robots = opt->robots,
-                                      .resume = opt->resume},
+                                      .resume = opt->resume,
+                                      .backend = opt->backend},
                                      std::cerr);
     const ReportFiles r = write_report(s.dir, std::cerr);
     std::cout << "learned " << s.layers.size() << " layers; report: " << r.markdown.string()

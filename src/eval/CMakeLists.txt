@@ -3,6 +3,7 @@ add_library(laylearn_eval
   backend.cpp
   command_evaluator.cpp
   evaluator.cpp
+  measurement.cpp
   mpi_evaluator.cpp
   mpi_session.cpp
   robot_process.cpp

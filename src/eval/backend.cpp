@@ -91,6 +91,33 @@ BackendConfig read_backend_config(const ConfigNode& node) {
   return b;
 }
 
+BackendConfig apply_backend_override(BackendConfig config, const BackendOverride& o) {
+  if (o.backend) {
+    const BackendKind kind = backend_kind(*o.backend, "--backend");
+    if (kind != config.kind) config = BackendConfig{kind, {}};
+  }
+  const bool command_options = o.robot_command || o.robot_time_limit_s || o.robot_tries;
+  if (command_options && config.kind != BackendKind::command) {
+    throw InputError("", "--robot-command/--robot-time-limit/--robot-tries",
+                     "the command backend (--backend command)",
+                     "the " + backend_name(config.kind) + " backend");
+  }
+  if (o.robot_command) config.command.command = *o.robot_command;
+  if (o.robot_time_limit_s) {
+    if (!(*o.robot_time_limit_s > 0) || !std::isfinite(*o.robot_time_limit_s))
+      throw InputError("", "--robot-time-limit", "a number of seconds > 0",
+                       number_text(*o.robot_time_limit_s));
+    config.command.evaluation_time_limit_s = *o.robot_time_limit_s;
+  }
+  if (o.robot_tries) {
+    if (*o.robot_tries < 1 || *o.robot_tries > 100)
+      throw InputError("", "--robot-tries", "a whole number from 1 to 100",
+                       std::to_string(*o.robot_tries));
+    config.command.tries = *o.robot_tries;
+  }
+  return config;
+}
+
 YAML::Node backend_yaml(const BackendConfig& b) {
   YAML::Node out(YAML::NodeType::Map);
   out["name"] = backend_name(b.kind);

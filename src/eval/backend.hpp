@@ -29,6 +29,20 @@ std::string backend_name(BackendKind kind);
 // "threads", "command" or "mpi"; anything else is an InputError naming `where`.
 BackendKind backend_kind(const std::string& name, const std::string& where);
 
+// What a command line says about the backend (--backend, --robot-command, --robot-time-limit,
+// --robot-tries), checked in one place for every command that runs trials.
+struct BackendOverride {
+  std::optional<std::string> backend;        // threads, command or mpi
+  std::optional<std::string> robot_command;  // command backend: the command starting one robot
+  std::optional<double> robot_time_limit_s;  // command backend: `evaluation_time_limit_s`
+  std::optional<int> robot_tries;            // command backend: `tries`
+};
+
+// `config` with the override applied: a different backend replaces it with that backend's
+// defaults (the same backend keeps the config's settings); the command options need the command
+// backend. InputError naming the flag, what it needs and what it got otherwise.
+BackendConfig apply_backend_override(BackendConfig config, const BackendOverride& override);
+
 // The config's `backend:` node: a name, or a map {name, command, evaluation_time_limit_s,
 // start_time_limit_s, tries} (the last four for `command` only).
 BackendConfig read_backend_config(const ConfigNode& node);

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <streambuf>
 #include <string>
@@ -9,7 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
-#include "eval/evaluator.hpp"
+#include "eval/measurement.hpp"
 #include "layered/comparison_measure.hpp"
 #include "layered/comparison_plot.hpp"
 #include "layered/comparison_report.hpp"
@@ -20,20 +21,25 @@ namespace laylearn {
 namespace fs = std::filesystem;
 namespace {
 
-// The comparison's own robots, made when the first measurement needs them (while a run learns,
-// only its own robots exist).
+// The comparison's own robots, on the config's backend, made when the first measurement needs
+// them (while a run learns, only its own robots exist).
 class LazyEvaluator {
  public:
-  LazyEvaluator(const Task& task, int robots) : task_(task), robots_(robots) {}
+  LazyEvaluator(const Task& task, const LearnConfig& config, std::ostream& notes)
+      : task_(task), config_(config), notes_(notes) {}
   Evaluator& get() {
-    if (!evaluator_) evaluator_ = std::make_unique<ThreadEvaluator>(task_, robots_);
-    return *evaluator_;
+    if (!robots_) {
+      robots_.emplace(task_, config_.backend, config_.task, config_.dir(), config_.robots,
+                      &notes_);
+    }
+    return *robots_->evaluator;
   }
 
  private:
   const Task& task_;
-  int robots_;
-  std::unique_ptr<ThreadEvaluator> evaluator_;
+  const LearnConfig& config_;
+  std::ostream& notes_;
+  std::optional<MeasuringRobots> robots_;
 };
 
 // Puts "[learner seed k/N] " before every line written through it.
@@ -173,7 +179,7 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
     fs::create_directories(r.out);
     write_file_atomically(plan_file(r.out), to_yaml_text(plan.to_yaml()));
   }
-  LazyEvaluator evaluator(*task, plan.base.robots);
+  LazyEvaluator evaluator(*task, plan.base, progress);
 
   ComparisonInput in{.config = r.config.string(),
                      .layer = plan.base.layer,

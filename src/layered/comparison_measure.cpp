@@ -7,6 +7,7 @@
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
 #include "core/policy_file.hpp"
+#include "eval/measurement.hpp"
 
 namespace laylearn {
 
@@ -52,12 +53,7 @@ RunTrace read_run_trace(const std::filesystem::path& file, const ParameterSpace&
 
 std::vector<EvalJob> fresh_jobs(const Policy& policy, int trials, const FreshTrials& fresh) {
   if (fresh.block_trials <= 0) return {{policy, trials, fresh.seed}};
-  std::vector<EvalJob> jobs;
-  for (int b = 0, left = trials; left > 0; ++b, left -= fresh.block_trials) {
-    jobs.push_back({policy, std::min(left, fresh.block_trials),
-                    fresh.seed.child("block").child(static_cast<std::uint64_t>(b))});
-  }
-  return jobs;
+  return fresh_trial_jobs(policy, trials, fresh.block_trials, fresh.seed.child("block"));
 }
 
 namespace {

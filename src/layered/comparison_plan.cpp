@@ -69,6 +69,7 @@ ComparePlan make_compare_plan(const CompareRequest& r) {
                      std::to_string(r.seeds));
   }
   plan.seeds = r.seeds;
+  plan.base.backend = apply_backend_override(plan.base.backend, r.backend);
   if (r.robots) {
     if (*r.robots < 1 || *r.robots > 1024) {
       throw InputError("", "--robots", "a whole number from 1 to 1024", std::to_string(*r.robots));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/config_node.hpp"
+#include "eval/backend.hpp"
 #include "layered/learn_config.hpp"
 
 namespace laylearn {
@@ -27,6 +28,7 @@ struct CompareRequest {
   std::optional<int> measure_blocks;  // fresh trials in evaluations of this many (default: one)
   std::optional<std::filesystem::path> learners_config;  // a list of learner nodes
   bool resume = false;
+  BackendOverride backend = {};  // over the config's backend: for the runs and the measurements
 };
 
 struct ComparePlan {

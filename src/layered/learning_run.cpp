@@ -129,29 +129,7 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
       throw InputError("", "--robots", "a whole number >= 1", std::to_string(*req.robots));
     config.robots = *req.robots;
   }
-  if (req.backend) {
-    const BackendKind kind = backend_kind(*req.backend, "--backend");
-    if (kind != config.backend.kind) config.backend = BackendConfig{kind, {}};
-  }
-  const bool command_options = req.robot_command || req.robot_time_limit_s || req.robot_tries;
-  if (command_options && config.backend.kind != BackendKind::command) {
-    throw InputError("", "--robot-command/--robot-time-limit/--robot-tries",
-                     "the command backend (--backend command)",
-                     "the " + backend_name(config.backend.kind) + " backend");
-  }
-  if (req.robot_command) config.backend.command.command = *req.robot_command;
-  if (req.robot_time_limit_s) {
-    if (!(*req.robot_time_limit_s > 0))
-      throw InputError("", "--robot-time-limit", "a number of seconds > 0",
-                       std::to_string(*req.robot_time_limit_s));
-    config.backend.command.evaluation_time_limit_s = *req.robot_time_limit_s;
-  }
-  if (req.robot_tries) {
-    if (*req.robot_tries < 1 || *req.robot_tries > 100)
-      throw InputError("", "--robot-tries", "a whole number from 1 to 100",
-                       std::to_string(*req.robot_tries));
-    config.backend.command.tries = *req.robot_tries;
-  }
+  config.backend = apply_backend_override(config.backend, req.backend);
   return run_learning(config, req.out, req.resume, progress);
 }
 

@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 
+#include "eval/backend.hpp"
 #include "layered/learn_config.hpp"
 
 namespace laylearn {
@@ -20,10 +21,7 @@ struct LearnRequest {
   std::optional<std::uint64_t> seed;  // overrides the config's seed
   std::optional<int> robots;          // overrides the config's robots
   bool resume = false;
-  std::optional<std::string> backend;  // overrides the config's backend name
-  std::optional<std::string> robot_command;  // command backend: overrides `backend.command`
-  std::optional<double> robot_time_limit_s;  // command backend: `evaluation_time_limit_s`
-  std::optional<int> robot_tries;            // command backend: `tries`
+  BackendOverride backend = {};        // overrides the config's backend (eval/backend.hpp)
   std::optional<std::filesystem::path> gait;  // replaces the task's `gait` setting
 };
 

@@ -209,6 +209,7 @@ Experiment read_experiment(const StackRequest& req) {
   for (Layer& l : e.layers) {
     l.config.seed = e.seed;
     l.config.robots = e.robots;
+    l.config.backend = apply_backend_override(l.config.backend, req.backend);
   }
   return e;
 }

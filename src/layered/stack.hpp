@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/backend.hpp"
 #include "layered/experiment.hpp"
 #include "layered/manifest.hpp"
 
@@ -22,6 +23,7 @@ struct StackRequest {
   std::optional<std::uint64_t> seed;  // overrides the experiment's seed
   std::optional<int> robots;          // overrides the experiment's robots
   bool resume = false;
+  BackendOverride backend = {};  // over the experiment's backend (eval/backend.hpp)
 };
 
 struct StackLayerSummary {

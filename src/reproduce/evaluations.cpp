@@ -9,7 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/stop_request.hpp"
-#include "eval/evaluator.hpp"
+#include "eval/measurement.hpp"
 #include "layered/jsonl_log.hpp"
 #include "tasks/acquisition_summary.hpp"
 
@@ -163,17 +163,12 @@ EvaluationPlan plan_evaluations(const EvaluationSizes& s, const StackResults& r)
   return plan;
 }
 
-std::vector<std::pair<int, Seed>> evaluation_jobs(const PlannedEvaluation& e, std::uint64_t seed) {
+std::vector<EvalJob> evaluation_jobs(const PlannedEvaluation& e, std::uint64_t seed) {
   const Seed root = Seed(seed).child("reproduce");
   const bool speed = e.kind == EvaluationKind::speed;
-  const int per_job = speed ? kTraversalsPerJob : kTrialsPerJob;
   const Seed base = speed ? root.child("speed")
                           : root.child("trials").child(static_cast<std::uint64_t>(e.trial_set));
-  std::vector<std::pair<int, Seed>> jobs;
-  for (int left = e.trials, j = 0; left > 0; left -= per_job, ++j) {
-    jobs.emplace_back(std::min(per_job, left), base.child(static_cast<std::uint64_t>(j)));
-  }
-  return jobs;
+  return fresh_trial_jobs(e.values, e.trials, speed ? kTraversalsPerJob : kTrialsPerJob, base);
 }
 
 EvaluationLog::EvaluationLog(const fs::path& file, const EvaluationPlan& plan) : file_(file) {
@@ -220,6 +215,7 @@ void EvaluationLog::append(const ojson& line) {
 }
 
 void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
+                     const BackendConfig& backend,
                      const EvaluationTaskMaker& make_task, const TraceWriter& write_traces,
                      EvaluationLog& log, const fs::path& timings, std::ostream& progress) {
   const std::size_t n = plan.evaluations.size();
@@ -239,7 +235,8 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
                                                     : "ball acquisition on gait " + head.gait)
              << (head.kind == EvaluationKind::trace ? " (traced)" : "") << ", " << trials_total
              << (head.kind == EvaluationKind::speed ? " traversals" : " trials") << std::endl;
-    const std::unique_ptr<Task> task = make_task(head.kind, head.gait);
+    const EvaluationTask made = make_task(head.kind, head.gait);
+    const Task* task = made.task.get();
 
     std::vector<EvalJob> jobs;
     std::vector<std::size_t> job_evaluation;
@@ -247,8 +244,8 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
     for (std::size_t e = first; e < last; ++e) {
       first_job[e - first] = jobs.size();
       remaining[e - first] = static_cast<std::size_t>(plan.evaluations[e].trials);
-      for (const auto& [count, job_seed] : evaluation_jobs(plan.evaluations[e], seed)) {
-        jobs.push_back({plan.evaluations[e].values, count, job_seed});
+      for (EvalJob& job : evaluation_jobs(plan.evaluations[e], seed)) {
+        jobs.push_back(std::move(job));
         job_evaluation.push_back(e);
       }
     }
@@ -275,8 +272,14 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
         ++next;
       }
     };
-    ThreadEvaluator evaluator(*task, robots);
-    evaluator.evaluate(jobs, [&](std::size_t job, int trial, const TrialOutcome& o) {
+    const bool traced = head.kind == EvaluationKind::trace;
+    if (traced && backend.kind != BackendKind::threads) {
+      progress << "  traced in this process (simulated robots): a " << backend_name(backend.kind)
+               << " robot keeps no trace it could send" << std::endl;
+    }
+    MeasuringRobots robots_of(*task, traced ? BackendConfig{} : backend, made.node, made.dir,
+                              robots, &progress);
+    robots_of.measure(jobs, [&](std::size_t job, int trial, const TrialOutcome& o) {
       throw_if_stop_requested();  // the evaluations logged so far stay; a resume runs the rest
       outcomes[job][static_cast<std::size_t>(trial)] = o;
       const std::size_t e = job_evaluation[job];

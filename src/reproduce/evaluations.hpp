@@ -16,7 +16,10 @@
 
 #include "core/parameter_space.hpp"
 #include "core/seed.hpp"
+#include "core/config_node.hpp"
 #include "core/task.hpp"
+#include "eval/backend.hpp"
+#include "eval/evaluator.hpp"
 #include "layered/comparison_measure.hpp"
 #include "reproduce/plan.hpp"
 
@@ -75,7 +78,7 @@ EvaluationPlan plan_evaluations(const EvaluationSizes& sizes, const StackResults
 // The seeds of every evaluation: Seed(S).child("reproduce"), then "speed" and the evaluation's
 // job index (3 traversals a job), or "trials", the trial set and the job index (12 trials a job).
 // None depends on the robots, and none is a seed learning drew from.
-std::vector<std::pair<int, Seed>> evaluation_jobs(const PlannedEvaluation& e, std::uint64_t seed);
+std::vector<EvalJob> evaluation_jobs(const PlannedEvaluation& e, std::uint64_t seed);
 
 // DIR/evaluations.jsonl: one line per finished evaluation, in plan order.
 class EvaluationLog {
@@ -92,17 +95,26 @@ class EvaluationLog {
   std::vector<nlohmann::ordered_json> lines_;
 };
 
-// The task an evaluation runs on (made from the stack's layers).
+// The task an evaluation runs on (made from the stack's layers), with the config node and folder
+// it was made from (robot processes build it again from them).
+struct EvaluationTask {
+  std::unique_ptr<Task> task;
+  ConfigNode node;
+  std::filesystem::path dir;
+};
 using EvaluationTaskMaker =
-    std::function<std::unique_ptr<Task>(EvaluationKind kind, const std::string& gait)>;
+    std::function<EvaluationTask(EvaluationKind kind, const std::string& gait)>;
 // For trace evaluations: writes the traces of the evaluation's jobs (JSONL, in job order) and
 // returns the trace file's path relative to DIR.
 using TraceWriter = std::function<std::string(const Task& task, const std::vector<Seed>& jobs)>;
 
 // Runs every evaluation the log does not hold yet, in plan order, consecutive evaluations on the
-// same task as one batch on `robots` robots; each line is appended as soon as it and all before
-// it are finished. Wall-clock seconds per evaluation go to `timings` (a separate JSONL file).
+// same task as one batch on `robots` robots of `backend` (eval/measurement.hpp); each line is
+// appended as soon as it and all before it are finished. Traced evaluations run in this process
+// whatever the backend (a robot process keeps no trace it could send): a progress line says so.
+// Wall-clock seconds per evaluation go to `timings` (a separate JSONL file).
 void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
+                     const BackendConfig& backend,
                      const EvaluationTaskMaker& make_task, const TraceWriter& write_traces,
                      EvaluationLog& log, const std::filesystem::path& timings,
                      std::ostream& progress);

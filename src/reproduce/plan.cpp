@@ -100,7 +100,7 @@ ReproducePlan read_reproduce_plan(const fs::path& file, std::optional<std::uint6
   // perception setting touches, learned before the first acquisition trial.
   std::vector<Layer> acquisitions;
   for (const std::string& g : plan.gaits) {
-    Experiment pair = read_experiment(StackRequest{plan.stack, {}, seed, robots, false});
+    Experiment pair = read_experiment(StackRequest{plan.stack, {}, seed, robots, false, {}});
     check_paper_stack(pair);
     plan.experiment.file = pair.file;
     plan.experiment.seed = pair.seed;

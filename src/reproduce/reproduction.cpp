@@ -77,7 +77,10 @@ StackResults read_stack_results(const ReproducePlan& plan, const StackDirectory&
 }  // namespace
 
 ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& progress) {
-  const ReproducePlan plan = read_reproduce_plan(req.plan, req.seed, req.robots);
+  ReproducePlan plan = read_reproduce_plan(req.plan, req.seed, req.robots);
+  for (Layer& l : plan.experiment.layers) {
+    l.config.backend = apply_backend_override(l.config.backend, req.backend);
+  }
   const StackDirectory dir{fs::absolute(req.out).lexically_normal()};
   const fs::path plan_file = dir.root / "reproduce-plan.json";
   const ojson plan_json = plan.to_json();
@@ -96,10 +99,10 @@ ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& pro
   progress << "evaluations: " << evaluations.evaluations.size() << " planned, " << log.done()
            << " finished earlier" << std::endl;
 
-  const auto make = [&](EvaluationKind kind, const std::string& gait) -> std::unique_ptr<Task> {
+  const auto make = [&](EvaluationKind kind, const std::string& gait) -> EvaluationTask {
     if (kind == EvaluationKind::speed) {
       const LearnConfig& c = layer_named(plan.experiment, gait_layer_name("A")).config;
-      return make_task(c.task, c.space, c.dir());
+      return {make_task(c.task, c.space, c.dir()), c.task, c.dir()};
     }
     const Layer& layer = layer_named(plan.experiment, acquisition_layer_name(gait));
     const LearnConfig c =
@@ -110,7 +113,7 @@ ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& pro
       if (acquisition == nullptr) throw std::logic_error("trace: not a ball_acquisition task");
       acquisition->set_tracing(true);
     }
-    return task;
+    return {std::move(task), c.task, c.dir()};
   };
   const auto write_traces = [&](const Task& task, const std::vector<Seed>& seeds) {
     const auto& acquisition = dynamic_cast<const BallAcquisition&>(task);
@@ -121,7 +124,10 @@ ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& pro
     write_file_atomically(dir.root / relative, text);
     return relative;
   };
-  run_evaluations(evaluations, plan.experiment.seed, plan.experiment.robots, make, write_traces,
+  // Every layer of a stack has the experiment's backend; the evaluations use it too.
+  const BackendConfig& backend = layer_named(plan.experiment, gait_layer_name("A")).config.backend;
+  run_evaluations(evaluations, plan.experiment.seed, plan.experiment.robots, backend, make,
+                  write_traces,
                   log, dir.root / "evaluation-timings.jsonl", progress);
 
   std::string fig5 = "plots/fig5.svg";

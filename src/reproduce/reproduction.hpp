@@ -9,6 +9,8 @@
 #include <optional>
 #include <ostream>
 
+#include "eval/backend.hpp"
+
 namespace laylearn {
 
 struct ReproduceRequest {
@@ -17,6 +19,7 @@ struct ReproduceRequest {
   std::optional<std::uint64_t> seed;  // overrides the stack file's seed
   std::optional<int> robots;          // overrides the stack file's robots
   bool resume = false;
+  BackendOverride backend;  // over the stack file's backend: for every layer and evaluation
 };
 
 struct ReproduceSummary {

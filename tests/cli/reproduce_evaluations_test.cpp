@@ -56,17 +56,17 @@ TEST(ReproduceEvaluations, TrialsAreSeededFromTheRunSeedAndLabelsOnly) {
   const EvaluationPlan plan = plan_evaluations(EvaluationSizes{}, results());
   const auto jobs = evaluation_jobs(plan.at("best/A/r2"), 7);
   ASSERT_EQ(jobs.size(), 9u);  // 8 jobs of 12 and one of 4
-  EXPECT_EQ(jobs[0].first, 12);
-  EXPECT_EQ(jobs[8].first, 4);
+  EXPECT_EQ(jobs[0].trials, 12);
+  EXPECT_EQ(jobs[8].trials, 4);
   const Seed set2 = Seed(7).child("reproduce").child("trials").child(2);
-  EXPECT_EQ(jobs[5].second, set2.child(5));
+  EXPECT_EQ(jobs[5].seed, set2.child(5));
   // Every policy on a set sees the same trials; the speed traversals come 3 to a job.
-  EXPECT_EQ(evaluation_jobs(plan.at("initial/A/r2"), 7)[5].second, set2.child(5));
+  EXPECT_EQ(evaluation_jobs(plan.at("initial/A/r2"), 7)[5].seed, set2.child(5));
   const auto speed = evaluation_jobs(plan.at("speed/initial"), 7);
   ASSERT_EQ(speed.size(), 10u);
-  EXPECT_EQ(speed[9].second, Seed(7).child("reproduce").child("speed").child(9));
+  EXPECT_EQ(speed[9].seed, Seed(7).child("reproduce").child("speed").child(9));
   // Never a learning seed: those start Seed(S).child(layer name).
-  EXPECT_NE(jobs[0].second, Seed(7).child("acquisition_A").child(0).child(0));
+  EXPECT_NE(jobs[0].seed, Seed(7).child("acquisition_A").child(0).child(0));
 }
 
 class ReproduceLog : public testing::TempDirTest {};
