@@ -26,4 +26,22 @@ double student_t_quantile(double p, double df) {
   return boost::math::quantile(boost::math::students_t_distribution<double>(df), p);
 }
 
+double mean_of(std::span<const double> v) {
+  if (v.empty()) throw std::invalid_argument("mean of no values");
+  double sum = 0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+MeanT95 mean_t95(std::span<const double> v) {
+  MeanT95 out{mean_of(v), std::nullopt};
+  if (v.size() < 2) return out;
+  double ss = 0;
+  for (double x : v) ss += (x - out.mean) * (x - out.mean);
+  const double n = static_cast<double>(v.size());
+  const double half = student_t_quantile(0.975, n - 1) * std::sqrt(ss / (n - 1) / n);
+  out.ci95 = std::pair{out.mean - half, out.mean + half};
+  return out;
+}
+
 }  // namespace laylearn

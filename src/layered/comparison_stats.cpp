@@ -22,16 +22,9 @@ double student_t_975(int df) {
 
 MeanInterval mean_ci95(std::span<const double> values) {
   if (values.empty()) throw std::invalid_argument("mean_ci95: no values");
-  const auto n = static_cast<double>(values.size());
-  double sum = 0;
-  for (double v : values) sum += v;
-  MeanInterval out{sum / n, std::nullopt};
-  if (values.size() < 2) return out;
-  double ss = 0;
-  for (double v : values) ss += (v - out.mean) * (v - out.mean);
-  const double half =
-      student_t_975(static_cast<int>(values.size()) - 1) * std::sqrt(ss / (n - 1) / n);
-  out.ci95 = Bounds95{out.mean - half, out.mean + half};
+  const MeanT95 m = mean_t95(values);  // core/stats.hpp: the one t interval
+  MeanInterval out{m.mean, std::nullopt};
+  if (m.ci95) out.ci95 = Bounds95{m.ci95->first, m.ci95->second};
   return out;
 }
 

@@ -1,15 +1,8 @@
 #include "report/statistics.hpp"
 
-#include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 namespace laylearn {
-namespace {
-
-constexpr double kZ95 = 1.959963984540054;
-
-}  // namespace
 
 Interval wilson95(long k, long n) {
   if (n <= 0 || k < 0 || k > n) throw std::invalid_argument("wilson95: need 0 <= k <= n, n > 0");
@@ -17,19 +10,12 @@ Interval wilson95(long k, long n) {
   return {lo, hi, "wilson"};
 }
 
-double mean(std::span<const double> v) {
-  if (v.empty()) throw std::invalid_argument("mean of no values");
-  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
+double mean(std::span<const double> v) { return mean_of(v); }
 
 std::optional<Interval> t_interval95(std::span<const double> v) {
   if (v.size() < 2) return std::nullopt;
-  const double m = mean(v);
-  double ss = 0;
-  for (double x : v) ss += (x - m) * (x - m);
-  const double n = static_cast<double>(v.size());
-  const double half = student_t_quantile(0.975, n - 1) * std::sqrt(ss / (n - 1) / n);
-  return Interval{m - half, m + half, "t"};
+  const auto [lo, hi] = *mean_t95(v).ci95;
+  return Interval{lo, hi, "t"};
 }
 
 bool all_binary(std::span<const double> v) {

@@ -6,7 +6,7 @@
 #include <span>
 #include <string>
 
-#include "core/stats.hpp"  // student_t_quantile
+#include "core/stats.hpp"  // the one z and t rule
 
 namespace laylearn {
 
@@ -15,9 +15,9 @@ struct Interval {
   std::string method;  // "wilson" or "t"
 };
 
-// Wilson score interval for k successes in n > 0 trials at z = 1.959964 (95%).
+// Wilson score interval for k successes in n > 0 trials at z = kZ95 (core/stats.hpp).
 Interval wilson95(long k, long n);
-// mean +- t(0.975, n-1) s / sqrt(n); none for fewer than two values.
+// core/stats.hpp's mean_t95 interval; none for fewer than two values.
 std::optional<Interval> t_interval95(std::span<const double> values);
 bool all_binary(std::span<const double> values);  // every value exactly 0 or 1
 double mean(std::span<const double> values);

@@ -2,6 +2,8 @@
 // centre = (p + z^2/2n) / (1 + z^2/n), half-width = z / (1 + z^2/n) * sqrt(p(1-p)/n + z^2/4n^2).
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <stdexcept>
 
 #include "core/stats.hpp"
@@ -60,6 +62,27 @@ TEST(StudentTQuantile, MatchesTheTablesAndTheNormalLimit) {
   EXPECT_THROW(student_t_quantile(0.0, 5), std::invalid_argument);
   EXPECT_THROW(student_t_quantile(1.0, 5), std::invalid_argument);
   EXPECT_THROW(student_t_quantile(0.5, 0), std::invalid_argument);
+}
+
+// The one z: the normal's 97.5% quantile (1.959963984540054), which the default Wilson uses.
+TEST(Stats, OneZForEveryNinetyFivePercentInterval) {
+  EXPECT_NEAR(kZ95, student_t_quantile(0.975, 1e12), 1e-9);
+  EXPECT_EQ(wilson_interval(7, 20), wilson_interval(7, 20, kZ95));
+  EXPECT_NE(wilson_interval(7, 20).first, wilson_interval(7, 20, 1.96).first);
+}
+
+// Hand-worked: {1, 2, 3, 4} has mean 2.5, s = 1.290994, t(0.975, 3) = 3.182446, so the half
+// width is 3.182446 * 1.290994 / 2 = 2.054260.
+TEST(Stats, MeanAndTIntervalAgainstAHandWorkedExample) {
+  const std::vector<double> v{1, 2, 3, 4};
+  const MeanT95 m = mean_t95(v);
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  ASSERT_TRUE(m.ci95.has_value());
+  EXPECT_NEAR(m.ci95->first, 2.5 - 2.054260, 1e-6);
+  EXPECT_NEAR(m.ci95->second, 2.5 + 2.054260, 1e-6);
+  const std::vector<double> one{3};
+  EXPECT_FALSE(mean_t95(one).ci95.has_value());
+  EXPECT_THROW(mean_t95(std::vector<double>{}), std::invalid_argument);
 }
 
 }  // namespace
