@@ -2,6 +2,7 @@ add_library(laylearn_core
   atomic_file.cpp
   base64.cpp
   config_node.cpp
+  duration.cpp
   errors.cpp
   excerpt.cpp
   format.cpp

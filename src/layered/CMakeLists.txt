@@ -12,6 +12,7 @@ add_library(laylearn_layered
   learn_config.cpp
   learning_run.cpp
   manifest.cpp
+  progress_estimate.cpp
   run_directory.cpp
   run_logs.cpp
   sha256.cpp

@@ -13,6 +13,7 @@
 #include "layered/comparison_measure.hpp"
 #include "layered/comparison_plot.hpp"
 #include "layered/comparison_report.hpp"
+#include "layered/learning_observer.hpp"
 #include "layered/learning_run.hpp"
 #include "tasks/task_registry.hpp"
 
@@ -36,7 +37,7 @@ class LazyEvaluator {
   std::unique_ptr<ThreadEvaluator> evaluator_;
 };
 
-// Puts "[learner seed k/N] " before every line written through it.
+// Puts "[learner seed k/N, run r/R] " before every line written through it.
 class PrefixedBuf final : public std::streambuf {
  public:
   PrefixedBuf(std::ostream& out, std::string prefix) : out_(out), prefix_(std::move(prefix)) {}
@@ -113,13 +114,17 @@ FreshTrials fresh_trials(const ComparePlan& plan, int seed) {
           plan.measure_block_trials};
 }
 
+// The finished run of (learner, seed), the `run`-th of the comparison's runs (from 1).
 RunMeasure finished_run(const ComparePlan& plan, const Task& task, std::size_t l, int seed,
-                        const fs::path& out, LazyEvaluator& evaluator, std::ostream& progress) {
+                        std::size_t run, const fs::path& out, LazyEvaluator& evaluator,
+                        std::ostream& progress, LearningObserver* observer) {
   const std::string& name = plan.learners[l];
   const RunDirectory dir{run_dir(out, name, seed)};
   const fs::path measured = measure_file(out, name, seed);
+  const std::size_t runs = plan.learners.size() * static_cast<std::size_t>(plan.seeds);
   PrefixedBuf buf(progress, "[" + name + " seed " + std::to_string(seed) + "/" +
-                                std::to_string(plan.seeds) + "] ");
+                                std::to_string(plan.seeds) + ", run " + std::to_string(run) + "/" +
+                                std::to_string(runs) + "] ");
   std::ostream prefixed(&buf);
   if (fs::exists(measured)) {
     prefixed << "finished earlier, measured: " << dir.root.string() << std::endl;
@@ -132,7 +137,8 @@ RunMeasure finished_run(const ComparePlan& plan, const Task& task, std::size_t l
     const bool started = fs::exists(dir.checkpoint());
     if (!started) fs::remove_all(dir.root);
     prefixed << (started ? "resuming " : "learning in ") << dir.root.string() << std::endl;
-    run_learning(plan.run_config(l, seed), dir.root, started, prefixed);
+    run_learning(plan.run_config(l, seed), dir.root, started, prefixed,
+                 {.pool = nullptr, .observer = observer, .label = {}});
   }
   RunMeasure m = measure_run(dir, plan.base.space, task, evaluator.get(), fresh_trials(plan, seed),
                              plan.curve_trials, plan.base.final_trials);
@@ -162,10 +168,20 @@ double initial_score(const ComparePlan& plan, const Task& task, int seed, const 
 
 }  // namespace
 
-ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) {
+ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress,
+                               LearningObserver* observer) {
   // Everything is read and checked before the output directory is touched.
   const ComparePlan plan = make_compare_plan(r);
   check_output_directory(r, plan);
+  if (observer != nullptr) {
+    std::vector<LearnConfig> configs;
+    for (std::size_t l = 0; l < plan.learners.size(); ++l) {
+      for (int seed = 1; seed <= plan.seeds; ++seed) configs.push_back(plan.run_config(l, seed));
+    }
+    std::vector<const LearnConfig*> runs;
+    for (const LearnConfig& c : configs) runs.push_back(&c);
+    observer->check(runs);
+  }
   const fs::path gnuplot = find_gnuplot();
   const std::unique_ptr<Task> task = make_task(plan.base.task, plan.base.space, plan.base.dir());
 
@@ -195,7 +211,10 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress) 
   for (std::size_t l = 0; l < plan.learners.size(); ++l) {
     LearnerOutcome outcome{plan.learners[l], plan.learner_settings[l], {}};
     for (int seed = 1; seed <= plan.seeds; ++seed) {
-      outcome.runs.push_back(finished_run(plan, *task, l, seed, r.out, evaluator, progress));
+      const std::size_t run = l * static_cast<std::size_t>(plan.seeds) +
+                              static_cast<std::size_t>(seed);
+      outcome.runs.push_back(
+          finished_run(plan, *task, l, seed, run, r.out, evaluator, progress, observer));
     }
     in.learners.push_back(std::move(outcome));
     if (in.initial_scores.empty()) {

@@ -10,6 +10,8 @@
 
 namespace laylearn {
 
+class LearningObserver;
+
 struct ComparisonFiles {
   std::filesystem::path json, markdown, svg;
 };
@@ -22,6 +24,8 @@ struct ComparisonFiles {
 //   comparison.json, comparison.md, comparison.svg, plot/ (gnuplot script and data)
 // Bad input is an InputError and a missing gnuplot a std::runtime_error, both before out is
 // created or changed. Progress (learner, seed, iteration) goes to `progress`.
-ComparisonFiles run_comparison(const CompareRequest& request, std::ostream& progress);
+// An observer checks every run's config first and is told about every run's iterations.
+ComparisonFiles run_comparison(const CompareRequest& request, std::ostream& progress,
+                               LearningObserver* observer = nullptr);
 
 }  // namespace laylearn

@@ -20,6 +20,8 @@
 #include "layered/checkpoint.hpp"
 #include "layered/jsonl_log.hpp"
 #include "layered/learn_config.hpp"
+#include "layered/learning_observer.hpp"
+#include "layered/progress_estimate.hpp"
 #include "layered/run_directory.hpp"
 #include "layered/sha256.hpp"
 #include "learn/registry.hpp"
@@ -111,7 +113,7 @@ void append_timing(JsonlLog& log, const ojson& j) { log.append(j.dump()); }
 
 }  // namespace
 
-LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
+LearnConfig resolve_learn_request(const LearnRequest& req) {
   LearnConfig config = read_learn_config(req.config);
   if (req.gait) {
     // The task's gait entry is replaced by the file given, as an absolute path (a relative
@@ -152,11 +154,23 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress) {
                        std::to_string(*req.robot_tries));
     config.backend.command.tries = *req.robot_tries;
   }
-  return run_learning(config, req.out, req.resume, progress);
+  return config;
+}
+
+LearnSummary run_learning(const LearnRequest& req, std::ostream& progress,
+                          LearningObserver* observer) {
+  const LearnConfig config = resolve_learn_request(req);
+  if (observer != nullptr) {
+    const LearnConfig* runs[] = {&config};
+    observer->check(runs);
+  }
+  return run_learning(config, req.out, req.resume, progress,
+                      {.pool = nullptr, .observer = observer, .label = {}});
 }
 
 LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path& out, bool resume,
-                          std::ostream& progress, RobotPool* pool) {
+                          std::ostream& progress, const LearningHooks& hooks) {
+  RobotPool* const pool = hooks.pool;
   // Everything is built and checked before the output directory is touched.
   const Seed layer_seed = Seed(config.seed).child(config.layer);
   const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
@@ -220,6 +234,31 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
   const Clock::time_point start = Clock::now();
   const std::string limit =
       config.budget.iterations ? "/" + std::to_string(*config.budget.iterations) : "";
+  // The ETA divides by this process's own trials and wall time (the observer's time included:
+  // it is part of what the rest of the run will take).
+  std::int64_t session_trials = 0;
+  const auto where = [&](std::int64_t final_trials_done, double final_robot_seconds) {
+    const ProgressCounts c{.iterations = cp.iterations,
+                           .iterations_budget = config.budget.iterations,
+                           .trials = cp.trials,
+                           .trials_budget = config.budget.trials,
+                           .final_trials = config.final_trials - final_trials_done,
+                           .session_trials = session_trials + final_trials_done,
+                           .session_wall_seconds = seconds_since(start)};
+    return LearningProgress{.dir = dir.root,
+                            .label = hooks.label,
+                            .iterations = cp.iterations,
+                            .iterations_budget = config.budget.iterations,
+                            .trials = cp.trials + final_trials_done,
+                            .trials_planned = planned_learning_trials(c),
+                            .final_trials = config.final_trials,
+                            .robot_seconds = cp.robot_seconds + final_robot_seconds,
+                            .elapsed_seconds = c.session_wall_seconds,
+                            .eta_seconds = eta_seconds(c),
+                            .best_score = cp.best_score,
+                            .finished = final_trials_done > 0};
+  };
+  if (hooks.observer != nullptr) hooks.observer->started(config, where(0, 0), learner->recommend());
   while (!(config.budget.iterations && cp.iterations >= *config.budget.iterations)) {
     const std::int64_t i = cp.iterations;
     const Policy base = learner->recommend();
@@ -227,7 +266,8 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
     const auto needed = static_cast<std::int64_t>(batch.size()) * config.trials_per_policy;
     if (config.budget.trials && cp.trials + needed > *config.budget.trials) {
       if (i == 0)
-        progress << "warning: the trial budget allows no iteration of " << needed << " trials\n";
+        progress << "warning: the trial budget allows no iteration of " << needed << " trials"
+                 << std::endl;
       break;
     }
     std::vector<EvalJob> jobs;
@@ -272,11 +312,17 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
     cp.timings_log = LogPrefix{timings_log.size(), timings_log.sha256()};
     cp.learner_state = learner->state();
     write_checkpoint(dir.checkpoint(), cp);
-    progress << "iteration " << i + 1 << limit << ": base score "
-             << (base_score ? brief(*base_score) : std::string("-")) << ", best so far "
-             << brief(*cp.best_score) << ", trials " << cp.trials << ", robot time "
-             << fixed(cp.robot_seconds, 1) << " s, elapsed " << fixed(seconds_since(start), 1)
-             << " s" << std::endl;
+    session_trials += needed;
+    const LearningProgress now = where(0, 0);
+    progress << hooks.label << (hooks.label.empty() ? "" : ", ") << "iteration " << i + 1
+             << limit << ": base score " << (base_score ? brief(*base_score) : std::string("-"))
+             << ", best so far " << brief(*cp.best_score) << ", trials " << cp.trials
+             << (now.trials_planned ? "/" + std::to_string(*now.trials_planned) + " (+" +
+                                          std::to_string(config.final_trials) + " final)"
+                                    : std::string())
+             << ", robot time " << fixed(cp.robot_seconds, 1) << " s, elapsed "
+             << fixed(now.elapsed_seconds, 1) << " s, " << eta_text(now.eta_seconds) << std::endl;
+    if (hooks.observer != nullptr) hooks.observer->iterated(config, now, learner->recommend());
   }
 
   // The recommendation's own estimate, from trials no learning decision has seen.
@@ -316,6 +362,10 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
   cp.result_sha256 = sha256_hex(result);
   write_checkpoint(dir.checkpoint(), cp);
   write_file_atomically(dir.result(), result);
+  if (hooks.observer != nullptr) {
+    hooks.observer->finished(config, where(config.final_trials, final_result.robot_seconds),
+                             recommended);
+  }
   return s;
 }
 

@@ -13,6 +13,7 @@
 namespace laylearn {
 
 class RobotPool;
+class LearningObserver;
 
 struct LearnRequest {
   std::filesystem::path config;
@@ -36,16 +37,31 @@ struct LearnSummary {
   double robot_seconds = 0;
 };
 
+// What a caller adds to a run without changing what it learns or logs.
+struct LearningHooks {
+  // With the threads backend, the trials run on the pool's robots (shared with the layers
+  // learning beside this one) instead of robots of the run's own; the results are the same.
+  RobotPool* pool = nullptr;
+  // Told where the run is after every iteration (the live page); never changes a result.
+  LearningObserver* observer = nullptr;
+  // Before each iteration line: "layer 2/3 'acquisition', " in a stack.
+  std::string label;
+};
+
+// The config of `request`: its file read and the request's overrides applied and checked
+// (InputError naming the flag for a bad one).
+LearnConfig resolve_learn_request(const LearnRequest& request);
+
 // Runs (or resumes) the learning run of `request`, writing progress lines to `progress`.
 // Bad input of any kind is an InputError thrown before the output directory is created or
-// changed. Files written: docs/run-directory.md.
-LearnSummary run_learning(const LearnRequest& request, std::ostream& progress);
+// changed (the observer's check included). Files written: docs/run-directory.md.
+LearnSummary run_learning(const LearnRequest& request, std::ostream& progress,
+                          LearningObserver* observer = nullptr);
 
 // The same for a config already read (a stack of layers builds each layer's config itself);
-// `config.seed` and `config.robots` are used as they are. With a `pool` and the threads backend,
-// the trials run on the pool's robots (shared with the layers learning beside this one) instead
-// of robots of the run's own; the results are the same.
+// `config.seed` and `config.robots` are used as they are, and the observer's check is the
+// caller's to make.
 LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path& out, bool resume,
-                          std::ostream& progress, RobotPool* pool = nullptr);
+                          std::ostream& progress, const LearningHooks& hooks = {});
 
 }  // namespace laylearn

@@ -15,6 +15,7 @@
 #include "core/prefixed_lines.hpp"
 #include "eval/robot_pool.hpp"
 #include "layered/checkpoint.hpp"
+#include "layered/learning_observer.hpp"
 #include "layered/learning_run.hpp"
 #include "layered/sha256.hpp"
 
@@ -213,13 +214,19 @@ Experiment read_experiment(const StackRequest& req) {
   return e;
 }
 
-StackSummary run_stack(const StackRequest& req, std::ostream& progress) {
-  return run_stack(read_experiment(req), req.out, req.resume, progress);
+StackSummary run_stack(const StackRequest& req, std::ostream& progress,
+                       LearningObserver* observer) {
+  return run_stack(read_experiment(req), req.out, req.resume, progress, observer);
 }
 
 StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
-                       std::ostream& progress) {
+                       std::ostream& progress, LearningObserver* observer) {
   const YAML::Node resolved = check_experiment(e);
+  if (observer != nullptr) {
+    std::vector<const LearnConfig*> configs;
+    for (const Layer& l : e.layers) configs.push_back(&l.config);
+    observer->check(configs);
+  }
   const StackDirectory dir{fs::absolute(out).lexically_normal()};
   Manifest manifest;
   if (resume) {
@@ -282,6 +289,12 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
     return config;
   };
 
+  // "layer 2/3 'acquisition'": which layer an iteration line is of.
+  const auto label = [&](std::size_t k) {
+    return "layer " + std::to_string(k + 1) + "/" + std::to_string(n) + " '" + e.layers[k].name +
+           "'";
+  };
+
   // With one robot, or robots that are processes or MPI ranks of a layer's own, layers learn
   // one after another.
   bool concurrent = e.robots > 1 && n > 1;
@@ -293,7 +306,8 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
       bool resume_layer = false;
       const std::optional<LearnConfig> config = begin(k, resume_layer);
       if (!config) continue;
-      run_learning(*config, dir.layer(e.layers[k].name), resume_layer, progress);
+      run_learning(*config, dir.layer(e.layers[k].name), resume_layer, progress,
+                   {.pool = nullptr, .observer = observer, .label = label(k)});
       finish(k, true);
     }
     return {dir.root, summaries};
@@ -342,7 +356,8 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
           std::exception_ptr error;
           try {
             PrefixedLines lines(progress, lock, "[" + e.layers[k].name + "] ");
-            run_learning(config, dir.layer(e.layers[k].name), resume_layer, lines, &pool);
+            run_learning(config, dir.layer(e.layers[k].name), resume_layer, lines,
+                         {.pool = &pool, .observer = observer, .label = label(k)});
           } catch (...) {
             error = std::current_exception();
           }

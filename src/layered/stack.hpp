@@ -16,6 +16,8 @@
 
 namespace laylearn {
 
+class LearningObserver;
+
 struct StackRequest {
   std::filesystem::path config;  // the experiment file
   std::filesystem::path out;
@@ -47,11 +49,14 @@ struct StackDirectory {
 // Runs (or resumes) the stack. Every bad input (the experiment file, its graph, any layer's task,
 // space or learner, a --resume that does not fit) is an InputError thrown before the output
 // directory is created or changed.
-StackSummary run_stack(const StackRequest& request, std::ostream& progress);
+// An observer is asked to check every layer's config first and is then told about every
+// layer's iterations (from the layers' threads when layers learn at the same time).
+StackSummary run_stack(const StackRequest& request, std::ostream& progress,
+                       LearningObserver* observer = nullptr);
 // The same for an experiment already read (and its overrides applied): `reproduce` builds one
 // stack of three gait/acquisition pairs from one experiment file.
 StackSummary run_stack(const Experiment& experiment, const std::filesystem::path& out, bool resume,
-                       std::ostream& progress);
+                       std::ostream& progress, LearningObserver* observer = nullptr);
 
 // The experiment read with the request's overrides applied.
 Experiment read_experiment(const StackRequest& request);

@@ -76,7 +76,8 @@ StackResults read_stack_results(const ReproducePlan& plan, const StackDirectory&
 
 }  // namespace
 
-ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& progress) {
+ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& progress,
+                                   LearningObserver* observer) {
   const ReproducePlan plan = read_reproduce_plan(req.plan, req.seed, req.robots);
   const StackDirectory dir{fs::absolute(req.out).lexically_normal()};
   const fs::path plan_file = dir.root / "reproduce-plan.json";
@@ -87,7 +88,7 @@ ReproduceSummary run_reproduction(const ReproduceRequest& req, std::ostream& pro
            << " for gaits " << join(plan.gaits, ", ") << " (" << plan.experiment.layers.size()
            << " layers), seed " << plan.experiment.seed << ", "
            << plan.experiment.robots << " robot(s)" << std::endl;
-  run_stack(plan.experiment, dir.root, req.resume, progress);
+  run_stack(plan.experiment, dir.root, req.resume, progress, observer);
   if (!fs::exists(plan_file)) write_file_atomically(plan_file, plan_json.dump(2) + "\n");
 
   const StackResults results = read_stack_results(plan, dir);

@@ -11,6 +11,8 @@
 
 namespace laylearn {
 
+class LearningObserver;
+
 struct ReproduceRequest {
   std::filesystem::path plan;  // configs/reproduce.yaml, reproduce-quick.yaml or --plan FILE
   std::filesystem::path out;
@@ -25,6 +27,7 @@ struct ReproduceSummary {
 
 // Bad input (the plan, its stack, a --resume that does not fit) is an InputError; those found
 // in the plan and stack files are thrown before DIR is created or changed.
-ReproduceSummary run_reproduction(const ReproduceRequest& request, std::ostream& progress);
+ReproduceSummary run_reproduction(const ReproduceRequest& request, std::ostream& progress,
+                                   LearningObserver* observer = nullptr);
 
 }  // namespace laylearn
