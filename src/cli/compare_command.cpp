@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/live_option.hpp"
 #include "layered/comparison.hpp"
 
 namespace laylearn::cli {
@@ -20,6 +21,7 @@ void add_compare_command(CLI::App& app) {
     std::optional<std::int64_t> budget_trials;
     std::optional<int> robots, final_trials, curve_trials, measure_blocks;
     bool resume = false;
+    LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config,
@@ -45,6 +47,7 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--learners-config", opt->learners_config,
                   "A YAML list of learner settings ({name: LEARNER, ...}), used for those named");
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted comparison in --out");
+  add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
     CompareRequest request{.config = opt->config,
                            .learners = split_learner_list(opt->learners),
@@ -58,10 +61,28 @@ void add_compare_command(CLI::App& app) {
                            .learners_config = std::nullopt,
                            .resume = opt->resume};
     if (!opt->learners_config.empty()) request.learners_config = opt->learners_config;
-    const ComparisonFiles files = run_comparison(request, std::cerr);
-    std::cout << "compared " << request.learners.size() << " learners x " << request.seeds
-              << " seeds -> " << files.markdown.string() << ", " << files.json.string() << ", "
-              << files.svg.string() << std::endl;
+    LiveViewOptions live{.page = std::filesystem::path(opt->out) / "live.html",
+                         .title = "laylearn compare " + opt->config,
+                         .note = "Each finished run is then measured on fresh trials "
+                                 "(comparison.md is rewritten as each learner finishes).",
+                         .runs = {},
+                         .trace = false,
+                         .refresh_seconds = 5};
+    // The runs' folders as comparison.hpp names them: runs/<learner>/seed-<k>.
+    for (const std::string& l : request.learners) {
+      for (int seed = 1; seed <= request.seeds; ++seed) {
+        live.runs.push_back({std::filesystem::path(opt->out) / "runs" / l /
+                                 ("seed-" + std::to_string(seed)),
+                             l + " seed " + std::to_string(seed)});
+      }
+    }
+    with_live_view(opt->live, std::move(live),
+                   [&](std::ostream& progress, LearningObserver* observer) {
+                     const ComparisonFiles files = run_comparison(request, progress, observer);
+                     std::cout << "compared " << request.learners.size() << " learners x "
+                               << request.seeds << " seeds -> " << files.markdown.string() << ", "
+                               << files.json.string() << ", " << files.svg.string() << std::endl;
+                   });
   });
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/live_option.hpp"
 #include "cli/seed_option.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
@@ -29,6 +30,7 @@ void add_learn_command(CLI::App& app) {
     std::optional<std::string> backend, robot_command;
     std::optional<double> robot_time_limit_s;
     std::optional<int> robot_tries;
+    LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config,
@@ -56,6 +58,7 @@ void add_learn_command(CLI::App& app) {
                   "restarted");
   cmd->add_option("--robot-tries", opt->robot_tries,
                   "command backend: runs of one evaluation before the run stops");
+  add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
     LearnRequest request{.config = opt->config,
                          .out = opt->out,
@@ -79,7 +82,17 @@ void add_learn_command(CLI::App& app) {
         return;
       }
     }
-    const LearnSummary s = run_learning(request, std::cerr);
+    LearnSummary s;
+    with_live_view(opt->live,
+                   {.page = std::filesystem::path(opt->out) / "live.html",
+                    .title = "laylearn learn " + opt->config,
+                    .note = {},
+                    .runs = {},
+                    .trace = false,
+                    .refresh_seconds = 5},
+                   [&](std::ostream& progress, LearningObserver* observer) {
+                     s = run_learning(request, progress, observer);
+                   });
     std::cout << "learned in " << s.iterations << " iterations, " << s.trials << " trials, "
               << fmt_num(s.robot_seconds) << " s of robot time: score " << std::setprecision(4)
               << s.score << " (" << s.score_unit << ") -> " << s.result_file.string() << std::endl;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/live_option.hpp"
 #include "cli/seed_option.hpp"
 #include "reproduce/plan.hpp"
 #include "reproduce/reproduction.hpp"
@@ -20,6 +21,7 @@ void add_reproduce_command(CLI::App& app) {
     bool quick = false, resume = false;
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
+    LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--out", opt->out, "The run directory to create (or, with --resume, continue)")
@@ -33,6 +35,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (changes no result)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted reproduction in --out");
+  add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
     ReproduceRequest r;
     r.plan = !opt->plan.empty() ? std::filesystem::path(opt->plan)
@@ -41,8 +44,24 @@ void add_reproduce_command(CLI::App& app) {
     r.seed = opt->seed;
     r.robots = opt->robots;
     r.resume = opt->resume;
-    const ReproduceSummary s = run_reproduction(r, std::cerr);
-    std::cout << "report: " << s.report.string() << std::endl;
+    LiveViewOptions live{.page = std::filesystem::path(opt->out) / "live.html",
+                         .title = "laylearn reproduce " + r.plan.string(),
+                         .note = "After the stack has learned, the fresh evaluations of Tables "
+                                 "III and IV and Fig. 5 run: their progress (evaluations a-b/n) "
+                                 "is on the terminal only.",
+                         .runs = {},
+                         .trace = false,
+                         .refresh_seconds = 5};
+    if (opt->live.live || opt->live.trace) {
+      for (const Layer& l : read_reproduce_plan(r.plan, r.seed, r.robots).experiment.layers) {
+        live.runs.push_back({std::filesystem::path(opt->out) / "layers" / l.name, l.name});
+      }
+    }
+    with_live_view(opt->live, std::move(live),
+                   [&](std::ostream& progress, LearningObserver* observer) {
+                     const ReproduceSummary s = run_reproduction(r, progress, observer);
+                     std::cout << "report: " << s.report.string() << std::endl;
+                   });
   });
 }
 

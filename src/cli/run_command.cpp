@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/live_option.hpp"
 #include "cli/seed_option.hpp"
 #include "layered/stack.hpp"
 #include "report/report.hpp"
@@ -20,6 +21,7 @@ void add_run_command(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
     bool resume = false;
+    LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config,
@@ -33,16 +35,30 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted stack in --out");
+  add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
-    const StackSummary s = run_stack({.config = opt->config,
-                                      .out = opt->out,
-                                      .seed = opt->seed,
-                                      .robots = opt->robots,
-                                      .resume = opt->resume},
-                                     std::cerr);
-    const ReportFiles r = write_report(s.dir, std::cerr);
-    std::cout << "learned " << s.layers.size() << " layers; report: " << r.markdown.string()
-              << std::endl;
+    const Experiment e = read_experiment(StackRequest{.config = opt->config,
+                                                      .out = opt->out,
+                                                      .seed = opt->seed,
+                                                      .robots = opt->robots,
+                                                      .resume = opt->resume});
+    LiveViewOptions live{.page = std::filesystem::path(opt->out) / "live.html",
+                         .title = "laylearn run " + opt->config,
+                         .note = {},
+                         .runs = {},
+                         .trace = false,
+                         .refresh_seconds = 5};
+    for (const Layer& l : e.layers) {
+      live.runs.push_back({std::filesystem::path(opt->out) / "layers" / l.name, l.name});
+    }
+    with_live_view(opt->live, std::move(live),
+                   [&](std::ostream& progress, LearningObserver* observer) {
+                     const StackSummary s =
+                         run_stack(e, opt->out, opt->resume, progress, observer);
+                     const ReportFiles r = write_report(s.dir, progress);
+                     std::cout << "learned " << s.layers.size()
+                               << " layers; report: " << r.markdown.string() << std::endl;
+                   });
   });
 }
 

@@ -67,6 +67,8 @@ endif()
 # gnuplot for plots, and chromium and ffmpeg for the 3D page's checks and the videos.
 add_library(laylearn_report
   headless_browser.cpp
+  inline_svg.cpp
+  live_page.cpp
   plot.cpp
   replay.cpp
   replay3d.cpp

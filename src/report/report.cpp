@@ -62,7 +62,7 @@ ReportFiles write_report(const fs::path& dir, std::ostream& log, const ReportExt
         files.plots.push_back(svg);
       } catch (const PlotError& e) {
         files.warnings.push_back("no plot for layer " + l.name + ": " + e.what());
-        log << "warning: " << files.warnings.back() << "\n";
+        log << "warning: " << files.warnings.back() << std::endl;
       }
     }
     plots.push_back(plot_name);
