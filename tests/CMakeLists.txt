@@ -12,7 +12,7 @@ function(laylearn_add_tests room)
   gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(room core learn learners eval robot tasks layered report cli)
+foreach(room core learn learners eval robot tasks layered report live cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
     add_subdirectory(${room})
   endif()

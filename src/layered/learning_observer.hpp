@@ -23,7 +23,7 @@ struct LearningProgress {
   std::int64_t trials = 0;                       // learning trials finished
   std::optional<std::int64_t> trials_planned;    // learning trials (planned_learning_trials)
   std::int64_t final_trials = 0;                 // of the final evaluation
-  double robot_seconds = 0;                      // of the trials above
+  double robot_seconds = 0;  // of the trials above, and of the final ones once finished
   double elapsed_seconds = 0;                    // wall time of this process's part of the run
   std::optional<double> eta_seconds;
   std::optional<double> best_score;

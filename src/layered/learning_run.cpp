@@ -249,7 +249,7 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
                             .label = hooks.label,
                             .iterations = cp.iterations,
                             .iterations_budget = config.budget.iterations,
-                            .trials = cp.trials + final_trials_done,
+                            .trials = cp.trials,
                             .trials_planned = planned_learning_trials(c),
                             .final_trials = config.final_trials,
                             .robot_seconds = cp.robot_seconds + final_robot_seconds,

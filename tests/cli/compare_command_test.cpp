@@ -59,13 +59,13 @@ class CompareCommand : public testing::TempDirTest {
 TEST_F(CompareCommand, ComparesThreeLearnersOnTheBernoulliBenchmark) {
   const auto f = ci_comparison("a");
   ASSERT_EQ(f.status, 0) << f.err;
-  EXPECT_NE(f.err.find("[cmaes seed 2/2] iteration 4: "), std::string::npos) << f.err;
-  EXPECT_NE(f.err.find("[policy_gradient seed 1/2] learning in "), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("[cmaes seed 2/2, run 6/6] iteration 4: "), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("[policy_gradient seed 1/2, run 1/6] learning in "), std::string::npos) << f.err;
   // The table is written as each learner finishes, partial until the last.
   EXPECT_NE(f.err.find("partial comparison written (1 of 3 learners): "), std::string::npos);
   EXPECT_NE(f.err.find("partial comparison written (2 of 3 learners): "), std::string::npos);
   EXPECT_LT(f.err.find("partial comparison written (2 of 3 learners): "),
-            f.err.find("[cmaes seed 1/2] learning in "));
+            f.err.find("[cmaes seed 1/2, run 5/6] learning in "));
   EXPECT_NE(f.err.find("\ncomparison written: "), std::string::npos);
   // The initial policy is measured (and said so) before the first table.
   EXPECT_LT(f.err.find("[initial policy seed 2/2] score "),
@@ -329,8 +329,8 @@ TEST_F(CompareCommand, AKilledComparisonResumesToTheSameResults) {
   resume.push_back("--resume");
   const auto f = compare(resume, "resume");
   ASSERT_EQ(f.status, 0) << f.err;
-  EXPECT_NE(f.err.find("[policy_gradient seed 1/2] finished earlier"), std::string::npos) << f.err;
-  EXPECT_NE(f.err.find("[cmaes seed 1/2] resuming "), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("[policy_gradient seed 1/2, run 1/6] finished earlier"), std::string::npos) << f.err;
+  EXPECT_NE(f.err.find("[cmaes seed 1/2, run 5/6] resuming "), std::string::npos) << f.err;
   EXPECT_EQ(read(dir_ / "cut/comparison.json"), read(dir_ / "whole/comparison.json"));
   EXPECT_EQ(read(dir_ / "cut/runs/cmaes/seed-1/iterations.jsonl"),
             read(dir_ / "whole/runs/cmaes/seed-1/iterations.jsonl"));

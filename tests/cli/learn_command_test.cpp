@@ -63,7 +63,12 @@ TEST_F(LearnCommand, RunsShowingProgressAndASummaryNamingTheResult) {
   const auto f = learn({}, cfg, "out");
   ASSERT_EQ(f.status, 0) << f.err;
   EXPECT_NE(f.err.find("iteration 1/12: base score "), std::string::npos) << f.err;
-  EXPECT_NE(f.err.find(", trials 12, robot time 12.0 s, elapsed "), std::string::npos) << f.err;
+  // Trials done of planned (12 iterations of 12, the final evaluation's 2 apart), and an ETA
+  // from this run's wall time per trial.
+  EXPECT_NE(f.err.find(", trials 12/144 (+2 final), robot time 12.0 s, elapsed "),
+            std::string::npos)
+      << f.err;
+  EXPECT_NE(f.err.find(" s, ETA "), std::string::npos) << f.err;
   EXPECT_NE(f.err.find("iteration 12/12"), std::string::npos) << f.err;
   EXPECT_EQ(f.out.rfind("learned in 12 iterations, 146 trials, 146 s of robot time: score ", 0), 0u)
       << f.out;

@@ -1,0 +1,1 @@
+laylearn_add_tests(live laylearn_live)
