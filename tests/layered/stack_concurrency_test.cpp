@@ -79,8 +79,8 @@ TEST_F(StackConcurrency, IndependentLayersLearnAtOnceWithTheResultsOfLearningThe
   // Two robots: 'right' starts before 'left' is frozen, and each layer's lines say whose they are.
   EXPECT_LT(two.find("layer 2/4 'right'"),
             two.find("frozen: " + (dir_ / "two/layers/left/result.yaml").string()));
-  EXPECT_NE(two.find("[left] iteration 1/5"), std::string::npos) << two;
-  EXPECT_NE(two.find("[right_top] iteration 5/5"), std::string::npos) << two;
+  EXPECT_NE(two.find("[left] layer 1/4 'left', iteration 1/5"), std::string::npos) << two;
+  EXPECT_NE(two.find("[right_top] layer 4/4 'right_top', iteration 5/5"), std::string::npos) << two;
   // The manifest is whole and records every layer frozen.
   const auto manifest = nlohmann::json::parse(read(dir_ / "two/manifest.json"));
   for (const auto& l : manifest.at("layers")) EXPECT_EQ(l.at("status"), "finished") << l;

@@ -85,14 +85,16 @@ TEST(LivePage, AFinishedOrStoppedPageNoLongerReloads) {
   p.state = LivePage::State::finished;
   std::string page = live_page_html(p);
   EXPECT_NE(page.find(">finished 2026-12-18 15:04:05<"), std::string::npos);
-  EXPECT_EQ(page.find("refresh"), std::string::npos);
+  EXPECT_EQ(page.find("http-equiv"), std::string::npos);
+  EXPECT_EQ(page.find("location.reload"), std::string::npos);
   EXPECT_EQ(page.find("<script"), std::string::npos);
   p.state = LivePage::State::stopped;
   p.stop_reason = "robot 2 <died>";
   page = live_page_html(p);
   EXPECT_NE(page.find(">stopped 2026-12-18 15:04:05<"), std::string::npos);
   EXPECT_NE(page.find("<pre>robot 2 &lt;died&gt;</pre>"), std::string::npos);
-  EXPECT_EQ(page.find("refresh"), std::string::npos);
+  EXPECT_EQ(page.find("http-equiv"), std::string::npos);
+  EXPECT_EQ(page.find("location.reload"), std::string::npos);
 }
 
 TEST(LivePage, TheLatestTracedTrialIsTheReplayPageInside) {
