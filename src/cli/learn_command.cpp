@@ -6,6 +6,7 @@
 
 #include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/live_option.hpp"
 #include "cli/seed_option.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
@@ -25,6 +26,7 @@ void add_learn_command(CLI::App& app) {
     std::optional<std::string> gait;
     bool resume = false;
     BackendOverride backend;
+    LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("CONFIG", opt->config,
@@ -42,6 +44,7 @@ void add_learn_command(CLI::App& app) {
                   "have one, such as ball_acquisition)");
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted run in --out");
   add_backend_options(*cmd, opt->backend);
+  add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
     LearnRequest request{.config = opt->config,
                          .out = opt->out,
@@ -54,7 +57,17 @@ void add_learn_command(CLI::App& app) {
     bool served = false;
     const std::unique_ptr<MpiSession> mpi = start_mpi(served);
     if (served) return;
-    const LearnSummary s = run_learning(request, std::cerr);
+    LearnSummary s;
+    with_live_view(opt->live,
+                   {.page = std::filesystem::path(opt->out) / "live.html",
+                    .title = "laylearn learn " + opt->config,
+                    .note = {},
+                    .runs = {},
+                    .trace = false,
+                    .refresh_seconds = 5},
+                   [&](std::ostream& progress, LearningObserver* observer) {
+                     s = run_learning(request, progress, observer);
+                   });
     std::cout << "learned in " << s.iterations << " iterations, " << s.trials << " trials, "
               << fmt_num(s.robot_seconds) << " s of robot time: score " << std::setprecision(4)
               << s.score << " (" << s.score_unit << ") -> " << s.result_file.string() << std::endl;

@@ -6,6 +6,7 @@
 
 #include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/live_option.hpp"
 #include "cli/seed_option.hpp"
 #include "reproduce/plan.hpp"
 #include "reproduce/reproduction.hpp"
@@ -23,6 +24,7 @@ void add_reproduce_command(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
     BackendOverride backend;
+    LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--out", opt->out, "The run directory to create (or, with --resume, continue)")
@@ -37,6 +39,7 @@ void add_reproduce_command(CLI::App& app) {
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted reproduction in --out");
   add_backend_options(*cmd, opt->backend);
+  add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
     // Under mpirun every rank runs this command: rank 0 reproduces, the others are robots.
     bool served = false;
@@ -50,8 +53,24 @@ void add_reproduce_command(CLI::App& app) {
     r.robots = opt->robots;
     r.resume = opt->resume;
     r.backend = opt->backend;
-    const ReproduceSummary s = run_reproduction(r, std::cerr);
-    std::cout << "report: " << s.report.string() << std::endl;
+    LiveViewOptions live{.page = std::filesystem::path(opt->out) / "live.html",
+                         .title = "laylearn reproduce " + r.plan.string(),
+                         .note = "After the stack has learned, the fresh evaluations of Tables "
+                                 "III and IV and Fig. 5 run: their progress (evaluations a-b/n) "
+                                 "is on the terminal only.",
+                         .runs = {},
+                         .trace = false,
+                         .refresh_seconds = 5};
+    if (opt->live.live || opt->live.trace) {
+      for (const Layer& l : read_reproduce_plan(r.plan, r.seed, r.robots).experiment.layers) {
+        live.runs.push_back({std::filesystem::path(opt->out) / "layers" / l.name, l.name});
+      }
+    }
+    with_live_view(opt->live, std::move(live),
+                   [&](std::ostream& progress, LearningObserver* observer) {
+                     const ReproduceSummary s = run_reproduction(r, progress, observer);
+                     std::cout << "report: " << s.report.string() << std::endl;
+                   });
   });
 }
 
