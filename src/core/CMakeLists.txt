@@ -6,12 +6,14 @@ add_library(laylearn_core
   errors.cpp
   excerpt.cpp
   format.cpp
+  jsonl_log.cpp
   parameter_space.cpp
   policy_file.cpp
   prefixed_lines.cpp
   stop_request.cpp
   rng.cpp
   seed.cpp
+  sha256.cpp
   stats.cpp
   task.cpp)
 target_include_directories(laylearn_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

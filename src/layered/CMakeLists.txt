@@ -7,7 +7,6 @@ add_library(laylearn_layered
   comparison_report.cpp
   comparison_stats.cpp
   experiment.cpp
-  jsonl_log.cpp
   layer.cpp
   learn_config.cpp
   learning_run.cpp
@@ -15,7 +14,6 @@ add_library(laylearn_layered
   progress_estimate.cpp
   run_directory.cpp
   run_logs.cpp
-  sha256.cpp
   stack.cpp)
 target_link_libraries(laylearn_layered
   PUBLIC laylearn_core laylearn_learn laylearn_eval laylearn_tasks

@@ -6,7 +6,7 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
-#include "layered/sha256.hpp"
+#include "core/sha256.hpp"
 
 namespace laylearn {
 namespace {

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
+#include "core/jsonl_log.hpp"
 #include "core/policy_file.hpp"
 #include "eval/measurement.hpp"
 
@@ -18,33 +20,35 @@ Seed fresh_trials_seed(std::uint64_t run_seed, const std::string& layer) {
 RunTrace read_run_trace(const std::filesystem::path& file, const ParameterSpace& space) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "", "a readable iteration log", "no such file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   RunTrace trace;
   CurveSample at;
-  std::string line;
-  for (std::int64_t i = 0; std::getline(in, line); ++i) {
-    const std::string where = file.string() + " line " + std::to_string(i + 1);
-    const auto j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("next_base") || !j.contains("policies") ||
-        !j["policies"].is_array()) {
-      throw InputError(where, "", "an iteration record (docs/run-directory.md)", "something else");
-    }
-    if (i == 0) {
-      if (!j.contains("base")) throw InputError(where, "base", "the first base policy", "none");
-      trace.recommendations.push_back(space.from_json(j["base"], where + " base"));
-      trace.points.push_back(at);
-    }
-    for (const auto& policy : j["policies"]) {
-      double seconds = 0;  // summed per policy, then over policies, as run_learning does
-      for (const auto& t : policy.at("trials")) {
-        seconds += t.at("robot_seconds").get<double>();
-        ++at.trials;
-      }
-      at.robot_seconds += seconds;
-    }
-    at.iteration = i + 1;
-    trace.recommendations.push_back(space.from_json(j["next_base"], where + " next_base"));
-    trace.points.push_back(at);
-  }
+  // The one rule (core/jsonl_log.hpp): a torn last line, from a run killed mid-line, is not read.
+  for_each_jsonl_object<nlohmann::json>(
+      text, file.string(), "an iteration record (docs/run-directory.md)",
+      [&](nlohmann::json&& j, std::int64_t n) {
+        const std::string where = file.string() + ":" + std::to_string(n);
+        if (!j.contains("next_base") || !j.contains("policies") || !j["policies"].is_array()) {
+          throw InputError(where, "", "an iteration record (docs/run-directory.md)",
+                           "something else");
+        }
+        if (n == 1) {
+          if (!j.contains("base")) throw InputError(where, "base", "the first base policy", "none");
+          trace.recommendations.push_back(space.from_json(j["base"], where + " base"));
+          trace.points.push_back(at);
+        }
+        for (const auto& policy : j["policies"]) {
+          double seconds = 0;  // summed per policy, then over policies, as run_learning does
+          for (const auto& t : policy.at("trials")) {
+            seconds += t.at("robot_seconds").get<double>();
+            ++at.trials;
+          }
+          at.robot_seconds += seconds;
+        }
+        at.iteration = n;
+        trace.recommendations.push_back(space.from_json(j["next_base"], where + " next_base"));
+        trace.points.push_back(at);
+      });
   if (trace.recommendations.empty()) {
     throw InputError(file.string(), "", "at least one iteration", "an empty log");
   }

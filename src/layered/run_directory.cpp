@@ -11,10 +11,10 @@
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
-#include "layered/jsonl_log.hpp"
+#include "core/jsonl_log.hpp"
 #include "layered/learn_config.hpp"
 #include "layered/run_logs.hpp"
-#include "layered/sha256.hpp"
+#include "core/sha256.hpp"
 
 namespace laylearn {
 namespace fs = std::filesystem;

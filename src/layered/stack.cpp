@@ -17,7 +17,7 @@
 #include "layered/checkpoint.hpp"
 #include "layered/learning_observer.hpp"
 #include "layered/learning_run.hpp"
-#include "layered/sha256.hpp"
+#include "core/sha256.hpp"
 
 namespace laylearn {
 namespace fs = std::filesystem;

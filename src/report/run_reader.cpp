@@ -9,6 +9,7 @@
 
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
+#include "core/jsonl_log.hpp"
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
 
@@ -18,25 +19,10 @@ namespace {
 
 using json = nlohmann::json;
 
+// core/jsonl_log.hpp's one rule: a torn last line (a run killed mid-line) is left out.
 std::vector<json> read_jsonl(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // A run killed mid-line leaves a last line without its newline, which nothing counted: it is
-  // left out (as --resume cuts it). Every whole line must be a JSON object.
-  std::size_t pos = 0;
-  for (long n = 1;; ++n) {
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) break;
-    const json j = json::parse(std::string_view(text).substr(pos, end - pos), nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
-      throw InputError(file.string() + ":" + std::to_string(n), "", "a JSON object",
-                       "a line that is not one");
-    }
-    out.push_back(j);
-    pos = end + 1;
-  }
-  return out;
+  if (!fs::exists(file)) return {};
+  return read_jsonl_objects(file, "a JSON object");
 }
 
 std::vector<double> trial_values(const json& trials) {

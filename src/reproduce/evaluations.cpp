@@ -1,16 +1,14 @@
 #include "reproduce/evaluations.hpp"
 
-#include "core/stop_request.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "core/jsonl_log.hpp"
 #include "core/stop_request.hpp"
 #include "eval/measurement.hpp"
-#include "layered/jsonl_log.hpp"
 #include "tasks/acquisition_summary.hpp"
 
 namespace laylearn {
@@ -176,16 +174,10 @@ EvaluationLog::EvaluationLog(const fs::path& file, const EvaluationPlan& plan) :
   if (!fs::exists(file_, ec)) return;
   std::ifstream in(file_, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // A torn last line (the kill came while it was written) is the one repair: it is cut off.
-  const std::size_t whole = whole_lines_length(text);
-  std::size_t pos = 0;
-  while (pos < whole) {
-    const std::size_t end = text.find('\n', pos);
-    const std::string where = file_.string() + " line " + std::to_string(lines_.size() + 1);
-    const ojson line = ojson::parse(text.substr(pos, end - pos), nullptr, false);
-    if (line.is_discarded() || !line.is_object()) {
-      throw InputError(where, "", "an evaluation record (docs/reproduce.md)", "something else");
-    }
+  // The one rule (core/jsonl_log.hpp): a torn last line is not read, and it is cut off below.
+  for_each_jsonl_object<ojson>(text, file_.string(), "an evaluation record (docs/reproduce.md)",
+                               [&](ojson&& line, std::int64_t n) {
+    const std::string where = file_.string() + ":" + std::to_string(n);
     if (lines_.size() >= plan.evaluations.size()) {
       throw InputError(
           where, "",
@@ -201,9 +193,8 @@ EvaluationLog::EvaluationLog(const fs::path& file, const EvaluationPlan& plan) :
             line.contains(key) ? line[key].dump() : "nothing");
       }
     }
-    lines_.push_back(line);
-    pos = end + 1;
-  }
+    lines_.push_back(std::move(line));
+  });
   cut_torn_last_line(file_);
 }
 

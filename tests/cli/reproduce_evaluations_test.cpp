@@ -90,7 +90,7 @@ TEST_F(ReproduceLog, KeepsThePlansFinishedLinesCutsATornOneAndRefusesAnother) {
     FAIL() << "accepted a line the plan does not hold";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "trials");
-    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(":2"), std::string::npos) << e.what();
   }
 }
 

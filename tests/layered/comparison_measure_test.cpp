@@ -120,7 +120,7 @@ TEST_F(ComparisonMeasure, RefusesALogThatIsNotARunsIterations) {
     read_run_trace(bad, space_);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.jsonl line 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.jsonl:1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(read_run_trace(dir_ / "missing.jsonl", space_), InputError);
 }

@@ -11,7 +11,7 @@
 
 #include "core/errors.hpp"
 #include "layered/learning_run.hpp"
-#include "layered/sha256.hpp"
+#include "core/sha256.hpp"
 #include "run_fixture.hpp"
 
 namespace laylearn {

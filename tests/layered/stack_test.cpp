@@ -8,7 +8,7 @@
 
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
-#include "layered/sha256.hpp"
+#include "core/sha256.hpp"
 #include "run_fixture.hpp"
 #include "stack_fixture.hpp"
 

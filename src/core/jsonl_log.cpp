@@ -1,10 +1,12 @@
-#include "layered/jsonl_log.hpp"
+#include "core/jsonl_log.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <fstream>
+#include <iterator>
 #include <system_error>
 
 namespace laylearn {
@@ -122,6 +124,19 @@ std::uint64_t cut_torn_last_line(const std::filesystem::path& path) {
   if (keep == size) return 0;
   std::filesystem::resize_file(path, keep);
   return size - keep;
+}
+
+std::vector<nlohmann::json> read_jsonl_objects(const std::filesystem::path& file,
+                                               const std::string& expected) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "a readable log", "no such file or no permission");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<nlohmann::json> out;
+  for_each_jsonl_object<nlohmann::json>(text, file.string(), expected,
+                                        [&](nlohmann::json&& j, std::int64_t) {
+                                          out.push_back(std::move(j));
+                                        });
+  return out;
 }
 
 }  // namespace laylearn

@@ -1,8 +1,8 @@
-#include "layered/jsonl_log.hpp"
+#include "core/jsonl_log.hpp"
 
 #include <gtest/gtest.h>
 
-#include "run_fixture.hpp"
+#include "../layered/run_fixture.hpp"
 
 namespace laylearn {
 namespace {
@@ -46,6 +46,28 @@ TEST_F(Jsonl, OnlyATornLastLineIsCut) {
   write("only.jsonl", std::string(9000, 'z'));
   EXPECT_EQ(cut_torn_last_line(dir_ / "only.jsonl"), 9000u);
   EXPECT_EQ(read(dir_ / "only.jsonl"), "");
+}
+
+// The one reading rule: whole lines are objects, a torn last line is never data.
+TEST(JsonlReading, ReadsWholeLinesSkipsATornLastOneAndNamesABadLine) {
+  std::vector<std::pair<int, std::int64_t>> seen;
+  const auto each = [&](nlohmann::json&& j, std::int64_t n) {
+    seen.emplace_back(j.at("a").get<int>(), n);
+  };
+  for_each_jsonl_object<nlohmann::json>("{\"a\":1}\n{\"a\":2}\n{\"a\":", "f.jsonl", "a record",
+                                        each);
+  EXPECT_EQ(seen, (std::vector<std::pair<int, std::int64_t>>{{1, 1}, {2, 2}}));
+  seen.clear();
+  for_each_jsonl_object<nlohmann::json>("", "f.jsonl", "a record", each);
+  for_each_jsonl_object<nlohmann::json>("{\"a\":3", "f.jsonl", "a record", each);
+  EXPECT_TRUE(seen.empty());
+  try {
+    for_each_jsonl_object<nlohmann::json>("{\"a\":1}\n[1]\n", "f.jsonl", "a record", each);
+    ADD_FAILURE() << "a line that is not an object was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("f.jsonl:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a record"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
