@@ -195,7 +195,7 @@ void add_acquisition_commands(CLI::App& app) {
                   "Seed (evaluation j uses Seed(K).child(\"evaluate\").child(j))")
       ->check(seed_range());
   cmd->add_option("--robots", o->robots, "Robots evaluating in parallel")
-      ->check(CLI::Range(1, 1024));
+      ->check(robots_range());
   cmd->add_option("--mode", o->mode,
                   "continuous (trials follow on) or reset (placed anew each trial)")
       ->check(CLI::IsMember({"continuous", "reset"}));

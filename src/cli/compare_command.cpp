@@ -6,6 +6,7 @@
 
 #include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/seed_option.hpp"
 #include "cli/live_option.hpp"
 #include "layered/comparison.hpp"
 
@@ -38,7 +39,8 @@ void add_compare_command(CLI::App& app) {
       ->required();
   cmd->add_option("--budget-trials", opt->budget_trials,
                   "Learning trials per run (default: the config's budget.trials)");
-  cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)");
+  cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
+      ->check(robots_range());
   cmd->add_option("--final-trials", opt->final_trials,
                   "Fresh trials scoring each final recommendation (default: `final_trials`)");
   cmd->add_option("--curve-trials", opt->curve_trials,

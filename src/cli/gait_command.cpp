@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/seed_option.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
 #include "cli/backend_options.hpp"
@@ -144,7 +145,7 @@ void add_gait_commands(CLI::App& app) {
   trav->add_option("--gait", t->gait, "Gait file (docs/policy-file.md)")->required();
   trav->add_option("--traversals", t->traversals, "Number of timed traversals")->capture_default_str();
   trav->add_option("--seed", t->seed, "Seed of the traversals")->capture_default_str();
-  trav->add_option("--robots", t->robots, "Robots walking at once")->check(CLI::Range(1, 64))->capture_default_str();
+  trav->add_option("--robots", t->robots, "Robots walking at once")->check(robots_range())->capture_default_str();
   trav->add_option("--trace", t->trace, "Write a JSONL trace, one line per camera frame (docs/report.md)");
   trav->add_option("--trace-bodies", t->trace_bodies,
                    "With --trace: every body's pose and the model's geometry, for the 3D replay "

@@ -38,7 +38,7 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "The run seed (overrides the config's `seed`)")
       ->check(seed_range());
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
-      ->check(CLI::Range(1, 1024));
+      ->check(robots_range());
   cmd->add_option("--gait", opt->gait,
                   "The gait file the task walks on (overrides the task's `gait`; for tasks that "
                   "have one, such as ball_acquisition)");

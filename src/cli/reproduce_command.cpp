@@ -36,7 +36,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "The run seed (overrides the stack file's `seed`)")
       ->check(seed_range());
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (changes no result)")
-      ->check(CLI::Range(1, 1024));
+      ->check(robots_range());
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted reproduction in --out");
   add_backend_options(*cmd, opt->backend);
   add_live_flags(cmd, opt->live, "DIR/");

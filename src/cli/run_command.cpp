@@ -35,7 +35,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", opt->seed, "The run seed (overrides the experiment's `seed`)")
       ->check(seed_range());
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
-      ->check(CLI::Range(1, 1024));
+      ->check(robots_range());
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted stack in --out");
   add_backend_options(*cmd, opt->backend);
   add_live_flags(cmd, opt->live, "DIR/");

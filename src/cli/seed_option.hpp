@@ -1,4 +1,4 @@
-// The --seed option of the commands, checked like a config's `seed:` (a whole number from 0 to
+// The --seed and --robots options of the commands. --seed is checked like a config's `seed:` (a whole number from 0 to
 // 2^63 - 1) before CLI11 converts it: "-1" or "18446744073709551616" are refused, not wrapped
 // or saturated.
 #pragma once
@@ -23,5 +23,9 @@ inline CLI::Validator seed_range() {
       },
       "SEED");
 }
+
+// The --robots range of every command: 1 to 1024 robots (threads or robot processes), as a
+// config's `robots:` (docs/configs.md).
+inline CLI::Range robots_range() { return CLI::Range(1, 1024); }
 
 }  // namespace laylearn::cli
