@@ -30,8 +30,8 @@ add_library(laylearn_robot
   capture_motion.cpp
   kick_motion.cpp
   turn_motion.cpp)
-target_include_directories(laylearn_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(laylearn_robot PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/laylearn>)
 target_link_libraries(laylearn_robot
   PUBLIC laylearn_core mujoco::mujoco
-  PRIVATE laylearn_warnings)
-target_compile_definitions(laylearn_robot PRIVATE LAYLEARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)

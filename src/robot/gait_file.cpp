@@ -4,15 +4,12 @@
 #include <filesystem>
 
 #include "core/config_node.hpp"
+#include "core/data_dir.hpp"
 #include "core/policy_file.hpp"
 
 namespace laylearn {
 
-std::string configs_dir() {
-  if (const char* env = std::getenv("LAYLEARN_DATA_DIR"); env != nullptr && *env != '\0')
-    return (std::filesystem::path(env) / "configs").string();
-  return (std::filesystem::path(LAYLEARN_SOURCE_DIR) / "configs").string();
-}
+std::string configs_dir() { return (data_dir() / "configs").string(); }
 
 std::string gait_space_path() { return (std::filesystem::path(configs_dir()) / "gait-space.yaml").string(); }
 std::string initial_gait_path() { return (std::filesystem::path(configs_dir()) / "gait-initial.yaml").string(); }

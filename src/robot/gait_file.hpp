@@ -10,7 +10,7 @@
 
 namespace laylearn {
 
-std::string configs_dir();      // <data dir>/configs (LAYLEARN_DATA_DIR, else the source tree)
+std::string configs_dir();      // <data dir>/configs (core/data_dir.hpp)
 std::string gait_space_path();  // configs/gait-space.yaml
 std::string initial_gait_path();  // configs/gait-initial.yaml
 

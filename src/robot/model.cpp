@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "core/data_dir.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
 #include "robot/contact_filter.hpp"
@@ -22,11 +23,7 @@ int need(const mjModel* m, mjtObj type, const std::string& name, const std::stri
 
 }  // namespace
 
-std::string models_dir() {
-  if (const char* env = std::getenv("LAYLEARN_DATA_DIR"); env != nullptr && *env != '\0')
-    return (std::filesystem::path(env) / "models").string();
-  return (std::filesystem::path(LAYLEARN_SOURCE_DIR) / "models").string();
-}
+std::string models_dir() { return (data_dir() / "models").string(); }
 
 std::string default_scene_path() {
   return (std::filesystem::path(models_dir()) / "scene.xml").string();

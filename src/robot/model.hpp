@@ -11,8 +11,8 @@
 
 namespace laylearn {
 
-// models/ers7/ers7_flat.xml under $LAYLEARN_DATA_DIR/models if that is set, else under the
-// source tree the program was built from.
+// Paths under <data dir>/models (core/data_dir.hpp: $LAYLEARN_DATA_DIR, else an installed
+// prefix's share/laylearn, else the source tree the program was built from).
 std::string default_scene_path();  // models/scene.xml: the 2004 field, the ball and one ERS-7
 std::string flat_scene_path();     // models/ers7/ers7_flat.xml: the robot alone on a carpet plane
 // The models/ directory those paths are resolved in.
