@@ -25,6 +25,9 @@ if(LAYLEARN_REPLAY3D)
   endif()
   set(web_src ${CMAKE_CURRENT_SOURCE_DIR}/web)
   set(web_out ${CMAKE_CURRENT_BINARY_DIR}/web)
+  # The commands below run in web_out (WORKING_DIRECTORY), which the build enters before any
+  # command of the rule runs, so it must exist already in a fresh build tree.
+  file(MAKE_DIRECTORY ${web_out})
   add_custom_command(
     OUTPUT ${web_out}/node_modules/.package-lock.json
     COMMAND ${CMAKE_COMMAND} -E make_directory ${web_out}
@@ -82,4 +85,4 @@ add_library(laylearn_report
   trace.cpp
   video.cpp)
 target_include_directories(laylearn_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(laylearn_report PUBLIC laylearn_core PRIVATE laylearn_warnings)
+target_link_libraries(laylearn_report PUBLIC laylearn_core PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)
