@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -14,6 +15,8 @@
 #include "core/seed.hpp"
 
 namespace laylearn {
+
+class ConfigNode;  // core/config_node.hpp
 
 // The outcome of one trial. `value` is the task's per-trial measurement (a traversal's speed in
 // mm/s, 1 or 0 for a capture); `robot_seconds` is simulated (or physical) robot time the trial
@@ -60,5 +63,11 @@ class Task {
   // a robot's reply outside it is refused as a fault (eval/trial_check.hpp). None by default.
   virtual std::optional<ValueRange> trial_value_range() const { return std::nullopt; }
 };
+
+// Builds a task from a config's task node (its name and settings), the layer's space and the
+// folder of the config file (relative paths in the node start there); bad settings are
+// InputErrors. The task registry (tasks/task_registry.hpp) holds one per task name.
+using TaskFactory = std::function<std::unique_ptr<Task>(
+    const ConfigNode& task_node, const ParameterSpace& space, const std::filesystem::path& dir)>;
 
 }  // namespace laylearn

@@ -17,9 +17,6 @@
 
 namespace laylearn {
 
-using TaskFactory = std::function<std::unique_ptr<Task>(
-    const ConfigNode& task_node, const ParameterSpace& space, const std::filesystem::path& dir)>;
-
 class RobotServer {
  public:
   RobotServer(TaskFactory factory, std::vector<std::string> task_names, std::string robot_name);

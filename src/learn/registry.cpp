@@ -1,5 +1,6 @@
 #include "learn/registry.hpp"
 
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 
@@ -15,28 +16,50 @@
 namespace laylearn {
 namespace {
 
-using Factory = std::unique_ptr<Learner> (*)(const ConfigNode&, const ParameterSpace&, Seed);
+// The shipped learners, then any registered by the program (register_learner).
+struct Table {
+  std::mutex mutex;
+  std::vector<std::pair<std::string, LearnerFactory>> entries;
+};
 
-// A new learner is one line here.
-const std::vector<std::pair<std::string, Factory>>& table() {
-  static const std::vector<std::pair<std::string, Factory>> t = {
-      {"policy_gradient", &make_policy_gradient},
-      {"hill_climb", &make_hill_climb},
-      {"nelder_mead", &make_nelder_mead},
-      {"genetic", &make_genetic},
-      {"cmaes", &make_cmaes},
-      {"bayes_opt", &make_bayes_opt},
-      {"random_search", &make_random_search},
-  };
+// A new shipped learner is one line here.
+Table& table() {
+  static Table t{{},
+                 {
+                     {"policy_gradient", &make_policy_gradient},
+                     {"hill_climb", &make_hill_climb},
+                     {"nelder_mead", &make_nelder_mead},
+                     {"genetic", &make_genetic},
+                     {"cmaes", &make_cmaes},
+                     {"bayes_opt", &make_bayes_opt},
+                     {"random_search", &make_random_search},
+                 }};
   return t;
 }
 
 }  // namespace
 
 std::vector<std::string> learner_names() {
+  Table& t = table();
+  std::lock_guard lock(t.mutex);
   std::vector<std::string> out;
-  for (const auto& [name, factory] : table()) out.push_back(name);
+  for (const auto& [name, factory] : t.entries) out.push_back(name);
   return out;
+}
+
+void register_learner(const std::string& name, LearnerFactory factory) {
+  if (name.empty()) throw std::invalid_argument("register_learner: an empty learner name");
+  if (!factory) {
+    throw std::invalid_argument("register_learner: learner '" + name + "' has no factory");
+  }
+  Table& t = table();
+  std::lock_guard lock(t.mutex);
+  for (const auto& [key, f] : t.entries) {
+    if (key == name) {
+      throw std::invalid_argument("register_learner: learner '" + name + "' exists");
+    }
+  }
+  t.entries.emplace_back(name, std::move(factory));
 }
 
 std::unique_ptr<Learner> make_learner(const ConfigNode& learner_node, const ParameterSpace& space,
@@ -44,9 +67,15 @@ std::unique_ptr<Learner> make_learner(const ConfigNode& learner_node, const Para
   learner_node.expect_map();
   const ConfigNode name = learner_node.at("name");
   const std::string n = name.as_string();
-  for (const auto& [key, factory] : table()) {
-    if (key == n) return factory(learner_node, space, seed);
+  LearnerFactory factory;
+  {
+    Table& t = table();
+    std::lock_guard lock(t.mutex);
+    for (const auto& [key, f] : t.entries) {
+      if (key == n) factory = f;
+    }
   }
+  if (factory) return factory(learner_node, space, seed);
   name.fail("one of the learners {" + join(learner_names(), ", ") + "}");
 }
 

@@ -1,5 +1,7 @@
 #include "tasks/task_registry.hpp"
 
+#include <deque>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 
@@ -12,31 +14,38 @@
 namespace laylearn {
 namespace {
 
-using Factory = std::unique_ptr<Task> (*)(const ConfigNode&, const ParameterSpace&,
-                                          const std::filesystem::path&);
-
 struct Entry {
   std::string name;
-  Factory factory;
+  TaskFactory factory;
   std::vector<TaskInput> inputs;  // what it accepts from lower layers (docs/layered-learning.md)
 };
 
-// A new task is one entry here.
-const std::vector<Entry>& table() {
-  static const std::vector<Entry> t = {
-      {"noisy_quadratic", &make_noisy_quadratic, {}},
-      {"bernoulli", &make_bernoulli, {}},
-      {"shifted_quadratic",
-       &make_shifted_quadratic,
-       {{"lower", "its policy's values shift this task's optimum (docs/benchmark-tasks.md)"}}},
-      {"gait_traversal", &make_gait_traversal, {}},
-      {"ball_acquisition", &make_ball_acquisition, {{"gait", "the gait every trial walks on (a gait file, or the gait inline)"}}},
-  };
+// The shipped tasks, then any registered by the program (register_task). A deque: entries are
+// only appended, so pointers to them stay valid while others are added.
+struct Table {
+  std::mutex mutex;
+  std::deque<Entry> entries;
+};
+
+// A new shipped task is one entry here.
+Table& table() {
+  static Table t{{},
+                 {
+                     {"noisy_quadratic", &make_noisy_quadratic, {}},
+                     {"bernoulli", &make_bernoulli, {}},
+                     {"shifted_quadratic",
+                      &make_shifted_quadratic,
+                      {{"lower", "its policy's values shift this task's optimum (docs/benchmark-tasks.md)"}}},
+                     {"gait_traversal", &make_gait_traversal, {}},
+                     {"ball_acquisition", &make_ball_acquisition, {{"gait", "the gait every trial walks on (a gait file, or the gait inline)"}}},
+                 }};
   return t;
 }
 
 const Entry* find(const std::string& name) {
-  for (const Entry& e : table()) {
+  Table& t = table();
+  std::lock_guard lock(t.mutex);
+  for (const Entry& e : t.entries) {
     if (e.name == name) return &e;
   }
   return nullptr;
@@ -45,9 +54,22 @@ const Entry* find(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> task_names() {
+  Table& t = table();
+  std::lock_guard lock(t.mutex);
   std::vector<std::string> out;
-  for (const Entry& e : table()) out.push_back(e.name);
+  for (const Entry& e : t.entries) out.push_back(e.name);
   return out;
+}
+
+void register_task(const std::string& name, TaskFactory factory, std::vector<TaskInput> inputs) {
+  if (name.empty()) throw std::invalid_argument("register_task: an empty task name");
+  if (!factory) throw std::invalid_argument("register_task: task '" + name + "' has no factory");
+  Table& t = table();
+  std::lock_guard lock(t.mutex);
+  for (const Entry& e : t.entries) {
+    if (e.name == name) throw std::invalid_argument("register_task: task '" + name + "' exists");
+  }
+  t.entries.push_back({name, std::move(factory), std::move(inputs)});
 }
 
 bool is_task(const std::string& name) { return find(name) != nullptr; }

@@ -30,4 +30,12 @@ bool is_task(const std::string& name);
 // std::invalid_argument for an unknown task.
 const std::vector<TaskInput>& task_inputs(const std::string& name);
 
+// Adds a task under `name` beside the shipped ones, for programs built on the library
+// (examples/custom-layer/, docs/library.md): experiment and learn files name it in `task:` like
+// any other. `inputs` are the lower-layer results it accepts, as above. Register before running
+// anything that reads configs; registration is thread-safe. Throws std::invalid_argument for an
+// empty name, an empty factory or a name already taken.
+void register_task(const std::string& name, TaskFactory factory,
+                   std::vector<TaskInput> inputs = {});
+
 }  // namespace laylearn
