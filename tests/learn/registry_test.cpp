@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <stdexcept>
+
 #include "core/errors.hpp"
 
 namespace laylearn {
@@ -63,6 +66,36 @@ TEST(LearnerRegistry, RefusesBadSettingsNamingKeyAndValue) {
             "c.yaml:1: key 'include_base': expected true or false, found 'maybe'");
   EXPECT_EQ(error_of("{policies_per_iteration: 8}"),
             "c.yaml:1: key 'name': expected a value, found nothing (the key is missing)");
+}
+
+// In a forked child (a death test), so the registration does not reach the other tests' lists.
+TEST(LearnerRegistryDeathTest, ALearnerRegisteredFromOutsideIsBuiltByNameAfterTheShippedOnes) {
+  EXPECT_EXIT(
+      {
+        register_learner("my_gradient", [](const ConfigNode& node, const ParameterSpace& space,
+                                           Seed seed) {
+          node.check_keys({"name"});
+          return make_learner(ConfigNode::parse("{name: policy_gradient}", "inner.yaml"), space,
+                              seed);
+        });
+        const auto l =
+            make_learner(ConfigNode::parse("{name: my_gradient}", "c.yaml"), kSpace, Seed(1));
+        bool refused = false;
+        try {
+          register_learner("my_gradient", &make_policy_gradient);
+        } catch (const std::invalid_argument&) {
+          refused = true;
+        }
+        try {
+          register_learner("", &make_policy_gradient);
+          refused = false;
+        } catch (const std::invalid_argument&) {
+        }
+        const bool ok = l->name() == "policy_gradient" && refused &&
+                        learner_names().size() == 8 && learner_names().back() == "my_gradient";
+        std::exit(ok ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <fstream>
 
 #include "core/errors.hpp"
@@ -83,6 +85,32 @@ TEST_F(ShiftedQuadraticTest, RefusesBadSettingsNamingTheKey) {
   EXPECT_NE(
       error_of("{name: shifted_quadratic, lower: lower.yaml, shift: {}}").find("an empty map"),
       std::string::npos);
+}
+
+// In a forked child (a death test), so the registration does not reach the other tests' lists.
+TEST(TaskRegistryDeathTest, ATaskRegisteredFromOutsideIsBuiltByNameWithItsInputs) {
+  EXPECT_EXIT(
+      {
+        register_task(
+            "my_quadratic",
+            [](const ConfigNode&, const ParameterSpace& space, const fs::path& dir) {
+              return make_task(ConfigNode::parse("{name: noisy_quadratic}", "inner.yaml"), space,
+                               dir);
+            },
+            {{"lower", "unused"}});
+        const auto t = make_task(ConfigNode::parse("{name: my_quadratic}", "t.yaml"), kSpace, ".");
+        bool refused = false;
+        try {
+          register_task("noisy_quadratic", &make_shifted_quadratic);
+        } catch (const std::invalid_argument&) {
+          refused = true;
+        }
+        const bool ok = t->name() == "noisy_quadratic" && refused && is_task("my_quadratic") &&
+                        task_names().back() == "my_quadratic" &&
+                        task_inputs("my_quadratic").size() == 1;
+        std::exit(ok ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace
