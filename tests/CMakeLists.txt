@@ -24,3 +24,13 @@ add_test(NAME Architecture.OnlyTheRobotRoomUsesMuJoCo
   COMMAND sh -c "if grep -rnE 'mj[A-Z][A-Za-z]*|mj[a-z]*_[a-z]|<mujoco/' --include='*.cpp' --include='*.hpp' \
     $(ls -d ${PROJECT_SOURCE_DIR}/src/*/ | grep -v '/robot/$'); then echo 'MuJoCo used outside src/robot/' >&2; exit 1; fi"
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The installable package (docs/library.md): install into a fresh prefix, build and run
+# examples/custom-layer against it, and check the installed program reads the prefix's data.
+# Not under the sanitize preset (CMakePresets.json): the example would link ASan-built static
+# libraries without -fsanitize.
+add_test(NAME Install.PackageAndExample
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test "-DGENERATOR=${CMAKE_GENERATOR}"
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(Install.PackageAndExample PROPERTIES LABELS install TIMEOUT 600)

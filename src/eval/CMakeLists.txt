@@ -10,4 +10,4 @@ add_library(laylearn_eval
   robot_pool.cpp
   robot_protocol.cpp
   robot_server.cpp)
-target_link_libraries(laylearn_eval PUBLIC laylearn_core Threads::Threads PRIVATE MPI::MPI_CXX laylearn_warnings)
+target_link_libraries(laylearn_eval PUBLIC laylearn_core Threads::Threads PRIVATE MPI::MPI_CXX $<BUILD_INTERFACE:laylearn_warnings>)

@@ -19,4 +19,4 @@ add_library(laylearn_layered
   stack.cpp)
 target_link_libraries(laylearn_layered
   PUBLIC laylearn_core laylearn_learn laylearn_eval laylearn_tasks
-  PRIVATE laylearn_warnings)
+  PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)

@@ -12,4 +12,4 @@ add_library(laylearn_learn
   # what the learners share: settings reading, state serialisation
   learner_settings.cpp
   learner_state.cpp)
-target_link_libraries(laylearn_learn PUBLIC laylearn_core PRIVATE laylearn_warnings)
+target_link_libraries(laylearn_learn PUBLIC laylearn_core PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)

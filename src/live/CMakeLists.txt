@@ -6,4 +6,4 @@ add_library(laylearn_live
   live_view.cpp)
 target_link_libraries(laylearn_live
   PUBLIC laylearn_core laylearn_layered laylearn_report laylearn_eval laylearn_tasks
-  PRIVATE laylearn_warnings)
+  PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)

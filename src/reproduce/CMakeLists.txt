@@ -7,4 +7,4 @@ add_library(laylearn_reproduce
   reproduction.cpp)
 target_link_libraries(laylearn_reproduce
   PUBLIC laylearn_core laylearn_layered laylearn_report laylearn_eval laylearn_tasks
-  PRIVATE laylearn_warnings)
+  PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)
