@@ -94,8 +94,9 @@ TEST(TaskRegistryDeathTest, ATaskRegisteredFromOutsideIsBuiltByNameWithItsInputs
         register_task(
             "my_quadratic",
             [](const ConfigNode&, const ParameterSpace& space, const fs::path& dir) {
-              return make_task(ConfigNode::parse("{name: noisy_quadratic}", "inner.yaml"), space,
-                               dir);
+              const ConfigNode inner =
+                  ConfigNode::parse("{name: noisy_quadratic, optimum: {x: 1, y: 2}}", "i.yaml");
+              return make_task(inner, space, dir);
             },
             {{"lower", "unused"}});
         const auto t = make_task(ConfigNode::parse("{name: my_quadratic}", "t.yaml"), kSpace, ".");
