@@ -1,8 +1,10 @@
 #include "throw_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <utility>
 
 #include "core/config_node.hpp"
 #include "core/policy_file.hpp"
