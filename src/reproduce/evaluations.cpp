@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/duration.hpp"
 #include "core/errors.hpp"
 #include "core/jsonl_log.hpp"
 #include "core/stop_request.hpp"
@@ -212,6 +213,20 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
   const std::size_t n = plan.evaluations.size();
   cut_torn_last_line(timings);
   JsonlLog timing_log(timings);
+  // How long is left: the trials (traversals count as trials) still to run times the wall
+  // seconds per trial measured in this process so far. Traversals and acquisition trials differ
+  // in length, so it is an estimate that settles as the evaluations go on.
+  std::int64_t to_run = 0, run_here = 0;
+  for (std::size_t e = log.done(); e < n; ++e) to_run += plan.evaluations[e].trials;
+  const auto phase_start = std::chrono::steady_clock::now();
+  const auto eta = [&] {
+    if (run_here == 0) return std::string("ETA -");
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_start).count();
+    return "ETA " +
+           duration_text(static_cast<double>(to_run - run_here) * wall /
+                         static_cast<double>(run_here));
+  };
   while (log.done() < n) {
     // The next batch: the pending evaluations that run on the same task as the first of them.
     const std::size_t first = log.done();
@@ -276,11 +291,14 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
       const std::size_t e = job_evaluation[job];
       const PlannedEvaluation& pe = plan.evaluations[e];
       const std::size_t left = --remaining[e - first];
+      ++run_here;
       if (left == 0 || (pe.trials - static_cast<int>(left)) % kTrialsPerJob == 0) {
         progress << "  evaluation " << e + 1 << "/" << n << " " << pe.id << " (" << pe.policy_of
                  << (pe.kind == EvaluationKind::speed ? "" : " on gait " + pe.gait)
                  << "): " << pe.trials - static_cast<int>(left) << "/" << pe.trials
-                 << (pe.kind == EvaluationKind::speed ? " traversals" : " trials") << std::endl;
+                 << (pe.kind == EvaluationKind::speed ? " traversals" : " trials") << "; "
+                 << run_here << "/" << to_run << " trials of the evaluations, " << eta()
+                 << std::endl;
       }
       log_finished();
     });

@@ -96,6 +96,8 @@ TEST_F(MeasuringBackends, CompareAndReproduceAreTheSameOnRobotProcesses) {
   expect_same_file("reproduce", "report.json");
   expect_same_file("reproduce", "report.md", 1);
   expect_same_file("reproduce", "layers/acquisition_A/iterations.jsonl");
+  // The evaluations say how far they are and how long is left (11 trials in this plan).
+  EXPECT_NE(t.err.find("; 11/11 trials of the evaluations, ETA "), std::string::npos) << t.err;
   // The traced evaluation cannot come from a robot process: it ran here, and the run said so.
   expect_same_file("reproduce", "layers/acquisition_A/traces.jsonl");
   EXPECT_NE(c.err.find("traced in this process (simulated robots): a command robot keeps no "
