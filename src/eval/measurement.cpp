@@ -18,9 +18,7 @@ std::vector<EvalJob> fresh_trial_jobs(const Policy& policy, int trials, int bloc
 MeasuringRobots::MeasuringRobots(const Task& t, const BackendConfig& b, const ConfigNode& task_node,
                                  const std::filesystem::path& config_dir, int robots,
                                  std::ostream* notes)
-    : task(t),
-      evaluator(make_evaluator(b, t, task_node, t.space(), config_dir, robots, notes)),
-      backend(b.kind) {}
+    : evaluator(make_evaluator(b, t, task_node, t.space(), config_dir, robots, notes)) {}
 
 std::vector<EvalResult> MeasuringRobots::measure(std::span<const EvalJob> jobs,
                                                  const JobTrialCallback& on_trial) {

@@ -29,9 +29,7 @@ std::vector<EvalJob> fresh_trial_jobs(const Policy& policy, int trials, int bloc
 // processes or MPI ranks: eval/backend.hpp), the task rebuilt from `task_node` where robots are
 // processes. `notes` receives what the backend says (the command it starts, restarts).
 struct MeasuringRobots {
-  const Task& task;
   std::unique_ptr<Evaluator> evaluator;
-  BackendKind backend = BackendKind::threads;
 
   MeasuringRobots(const Task& task, const BackendConfig& backend, const ConfigNode& task_node,
                   const std::filesystem::path& config_dir, int robots, std::ostream* notes);

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "core/duration.hpp"
 #include "core/errors.hpp"
 #include "core/jsonl_log.hpp"
 #include "core/stop_request.hpp"
 #include "eval/measurement.hpp"
+#include "layered/progress_estimate.hpp"
 #include "tasks/acquisition_summary.hpp"
 
 namespace laylearn {
@@ -220,12 +220,10 @@ void run_evaluations(const EvaluationPlan& plan, std::uint64_t seed, int robots,
   for (std::size_t e = log.done(); e < n; ++e) to_run += plan.evaluations[e].trials;
   const auto phase_start = std::chrono::steady_clock::now();
   const auto eta = [&] {
-    if (run_here == 0) return std::string("ETA -");
+    if (run_here == 0) return eta_text(std::nullopt);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - phase_start).count();
-    return "ETA " +
-           duration_text(static_cast<double>(to_run - run_here) * wall /
-                         static_cast<double>(run_here));
+    return eta_text(static_cast<double>(to_run - run_here) * wall / static_cast<double>(run_here));
   };
   while (log.done() < n) {
     // The next batch: the pending evaluations that run on the same task as the first of them.
