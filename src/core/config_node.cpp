@@ -143,6 +143,14 @@ std::optional<ConfigNode> ConfigNode::get(std::string_view key) const {
   return ConfigNode(child, file_, child_path(key));
 }
 
+ConfigNode& ConfigNode::operator=(const ConfigNode& other) {
+  if (this == &other) return *this;
+  node_.reset(other.node_);
+  file_ = other.file_;
+  path_ = other.path_;
+  return *this;
+}
+
 std::vector<ConfigNode> ConfigNode::items() const {
   if (!node_.IsSequence()) fail("a list");
   std::vector<ConfigNode> out;

@@ -25,6 +25,13 @@ class ConfigNode {
   static ConfigNode parse(const std::string& text, const std::string& source);
 
   ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
+  ConfigNode(const ConfigNode&) = default;
+  ConfigNode(ConfigNode&&) = default;
+  // Assignment rebinds this view to the other node. (A YAML::Node's own assignment writes the
+  // other node into the tree this one belongs to, which a view must never do.)
+  ConfigNode& operator=(const ConfigNode& other);
+  ConfigNode& operator=(ConfigNode&& other) { return *this = static_cast<const ConfigNode&>(other); }
+  ~ConfigNode() = default;
   // A deep copy (its own YAML memory) with the same file and key path: a node another thread
   // reads while this one is changed, or the other way round.
   ConfigNode clone() const { return ConfigNode(YAML::Clone(node_), file_, path_); }

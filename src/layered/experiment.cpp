@@ -15,6 +15,7 @@
 #include "core/policy_file.hpp"
 #include "core/seed.hpp"
 #include "learn/registry.hpp"
+#include "tasks/reopened_task.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn {
@@ -22,8 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kLayerKeys = {
-    "name",   "uses",        "task", "space", "space_file", "learner", "trials_per_policy",
-    "budget", "final_trials"};
+    "name",   "uses",        "reopen", "task", "space", "space_file", "learner",
+    "trials_per_policy", "budget", "final_trials"};
 
 std::string setting_names(const std::vector<TaskInput>& inputs) {
   std::vector<std::string> names;
@@ -65,6 +66,64 @@ LayerUse read_use(const ConfigNode& item, const std::string& task,
               "a bare layer name");
   }
   return use;
+}
+
+// One entry of `reopen:`: {layer: NAME, parameters: [NAME or {name, increment, lower, upper}]}.
+// `taken` holds every lower parameter re-opened so far ("gait.front_body_height" -> the layer
+// re-opening it): a lower parameter is re-opened by one layer at most.
+LayerReopen read_reopen(const ConfigNode& item, const Layer& layer, const Layer& lower,
+                        std::map<std::string, std::string>& taken) {
+  LayerReopen r;
+  r.layer = lower.name;
+  for (const LayerUse& u : layer.uses) {
+    if (u.layer == lower.name) r.setting = u.setting;
+  }
+  const ConfigNode list = item.at("parameters");
+  if (!list.is_list() || list.items().empty()) {
+    list.fail("a list of one or more parameters of layer '" + lower.name + "' {" +
+              join(lower.config.space.names(), ", ") + "}");
+  }
+  for (const ConfigNode& p : list.items()) {
+    if (p.is_map()) p.check_keys({"name", "increment", "lower", "upper"});
+    // Never assign one ConfigNode to another: a yaml-cpp node's assignment writes into the tree.
+    const std::optional<ConfigNode> name_node = p.is_map() ? p.at("name") : p;
+    const std::string name = name_node->as_string();
+    const auto index = lower.config.space.index_of(name);
+    if (!index) {
+      name_node->fail("a parameter of layer '" + lower.name + "' {" +
+                          join(lower.config.space.names(), ", ") + "}",
+                      quote_input(name));
+    }
+    Dimension d = lower.config.space[*index];
+    if (p.is_map()) {
+      d.increment = p.get_double("increment", d.increment);
+      d.lower = p.get_double("lower", d.lower);
+      d.upper = p.get_double("upper", d.upper);
+      const Dimension& b = lower.config.space[*index];
+      if (!(d.increment > 0)) p.at("increment").fail("a number above 0");
+      if (!(d.lower >= b.lower && d.upper <= b.upper && d.lower <= d.upper)) {
+        p.fail("bounds lower <= upper inside layer '" + lower.name + "''s [" + fmt_num(b.lower) +
+                   ", " + fmt_num(b.upper) + "]",
+               "[" + fmt_num(d.lower) + ", " + fmt_num(d.upper) + "]");
+      }
+    }
+    const std::string key = lower.name + "." + name;
+    if (const auto it = taken.find(key); it != taken.end()) {
+      name_node->fail("a parameter no layer re-opens yet",
+                      quote_input(name) + ", re-opened " +
+                          (it->second == layer.name ? "twice by this layer"
+                                                    : "by layer '" + it->second + "' too"));
+    }
+    taken[key] = layer.name;
+    const std::string joint = reopened_dimension(r.setting, name);
+    if (layer.config.space.index_of(joint)) {
+      name_node->fail("a parameter whose place in the joint policy, '" + joint +
+                          "', is not a parameter of the layer's own space",
+                      "a space that has '" + joint + "'");
+    }
+    r.parameters.push_back(d);
+  }
+  return r;
 }
 
 // Kahn's algorithm taking the earliest-listed ready layer first; what is left is on a cycle.
@@ -161,7 +220,7 @@ Experiment read_experiment(const fs::path& file) {
     LearnConfig config{
         file, "", 1, 1, backend, node.at("task"), ParameterSpace(), node.at("learner"),
         1,    {}, 1, {}};
-    Layer layer{node.at("name").as_string(), std::move(config), {}};
+    Layer layer{node.at("name").as_string(), std::move(config), {}, {}};
     // Names become folder names (DIR/layers/<name>) and seed labels.
     if (!is_plain_folder_name(layer.name)) node.at("name").fail(kFolderNameRule);
     if (index.contains(layer.name)) {
@@ -216,6 +275,36 @@ Experiment read_experiment(const fs::path& file) {
       layers[i].uses.push_back(use);
     }
   }
+  std::map<std::string, std::string> reopened;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    if (layers[i].config.task.has("reopen")) {
+      layers[i].config.task.at("reopen").fail(
+          "no task.reopen in a stack (the layer's `reopen:` key re-opens a lower layer's "
+          "parameters)");
+    }
+    const auto entries = nodes[i].get("reopen");
+    if (!entries) continue;
+    if (!entries->is_list() || entries->items().empty()) {
+      entries->fail("a list of {layer: NAME, parameters: [...]}, one per lower layer");
+    }
+    std::set<std::string> lowers;
+    for (const ConfigNode& item : entries->items()) {
+      item.expect_map();
+      item.check_keys({"layer", "parameters"});
+      const ConfigNode name = item.at("layer");
+      const std::string lower = name.as_string();
+      bool used = false;
+      for (const LayerUse& u : layers[i].uses) used = used || u.layer == lower;
+      if (!used) {
+        name.fail("a layer this layer uses (it re-opens parameters of a result it is handed)",
+                  quote_input(lower));
+      }
+      if (!lowers.insert(lower).second) {
+        name.fail("one entry per lower layer", quote_input(lower) + " again");
+      }
+      layers[i].reopen.push_back(read_reopen(item, layers[i], layers[index.at(lower)], reopened));
+    }
+  }
   for (std::size_t i : training_order(layers, nodes)) e.layers.push_back(layers[i]);
   return e;
 }
@@ -230,9 +319,8 @@ YAML::Node check_experiment(const Experiment& e) {
   YAML::Node layers(YAML::NodeType::Sequence);
   for (const Layer& layer : e.layers) {
     const Seed seed = Seed(e.seed).child(layer.name);
-    const auto learner =
-        make_learner(layer.config.learner, layer.config.space, seed.child("learner"));
     const LearnConfig c = with_inputs(layer, results);
+    const auto learner = make_learner(c.learner, c.space, seed.child("learner"));
     const auto task = make_task(c.task, c.space, c.dir());
     // What the layers above will be handed in its place until it has learned.
     const fs::path stand_in = stand_ins.path() / (layer.name + ".yaml");
@@ -252,13 +340,37 @@ YAML::Node check_experiment(const Experiment& e) {
       uses.push_back(entry);
     }
     out["uses"] = uses;
-    const YAML::Node full = resolved_config(c, learner->settings());
+    if (!layer.reopen.empty()) {
+      YAML::Node reopen(YAML::NodeType::Sequence);
+      for (const LayerReopen& r : layer.reopen) {
+        YAML::Node entry(YAML::NodeType::Map);
+        entry["layer"] = r.layer;
+        YAML::Node parameters(YAML::NodeType::Sequence);
+        for (const Dimension& d : r.parameters) {
+          YAML::Node p(YAML::NodeType::Map);
+          p["name"] = d.name;
+          p["increment"] = fmt_num(d.increment);
+          p["lower"] = fmt_num(d.lower);
+          p["upper"] = fmt_num(d.upper);
+          p.SetStyle(YAML::EmitterStyle::Flow);
+          parameters.push_back(p);
+        }
+        entry["parameters"] = parameters;
+        reopen.push_back(entry);
+      }
+      out["reopen"] = reopen;
+    }
+    // The layer's own space: the joint space is made from the lower results when it starts.
+    LearnConfig own = c;
+    own.space = layer.config.space;
+    const YAML::Node full = resolved_config(own, learner->settings());
     for (const auto& kv : full) {
       const std::string key = kv.first.Scalar();
       if (key == "layer" || key == "seed" || key == "robots" || key == "backend") continue;
       out[key] = kv.second;
     }
     for (const LayerUse& u : layer.uses) out["task"].remove(u.setting);
+    out["task"].remove("reopen");
     layers.push_back(out);
   }
   resolved["layers"] = layers;

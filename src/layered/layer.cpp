@@ -1,6 +1,11 @@
 #include "layered/layer.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "core/format.hpp"
+#include "core/policy_file.hpp"
+#include "tasks/reopened_task.hpp"
 
 namespace laylearn {
 
@@ -16,7 +21,49 @@ LearnConfig with_inputs(const Layer& layer,
     task[use.setting] = it->second.string();
     c.input_settings.push_back(use.setting);
   }
+  if (layer.reopen.empty()) return c;
+  std::vector<Dimension> joint = c.space.dimensions();
+  YAML::Node reopen(YAML::NodeType::Map);
+  for (const LayerReopen& r : layer.reopen) {
+    const PolicySetting lower = read_policy_setting(c.task.at(r.setting), c.dir());
+    YAML::Node names(YAML::NodeType::Sequence);
+    for (const Dimension& d : r.parameters) {
+      Dimension j = d;
+      j.name = reopened_dimension(r.setting, d.name);
+      j.initial = std::clamp(lower.policy.at(d.name).as_double(), d.lower, d.upper);
+      joint.push_back(j);
+      names.push_back(d.name);
+    }
+    names.SetStyle(YAML::EmitterStyle::Flow);
+    reopen[r.setting] = names;
+  }
+  task["reopen"] = reopen;
+  c.space = ParameterSpace(std::move(joint));
   return c;
+}
+
+Policy refined_lower_policy(const LayerReopen& reopen, const ParameterSpace& lower_space,
+                            const Policy& lower, const ParameterSpace& joint_space,
+                            const Policy& joint) {
+  Policy out = lower;
+  for (const Dimension& d : reopen.parameters) {
+    const auto from = joint_space.index_of(reopened_dimension(reopen.setting, d.name));
+    const auto to = lower_space.index_of(d.name);
+    if (!from || !to) throw std::logic_error("refined_lower_policy: no " + d.name);
+    out[static_cast<Eigen::Index>(*to)] = joint[static_cast<Eigen::Index>(*from)];
+  }
+  return out;
+}
+
+Policy own_policy(const Layer& layer, const ParameterSpace& joint_space, const Policy& joint) {
+  const ParameterSpace& own = layer.config.space;
+  Policy out(static_cast<Eigen::Index>(own.size()));
+  for (std::size_t i = 0; i < own.size(); ++i) {
+    const auto from = joint_space.index_of(own[i].name);
+    if (!from) throw std::logic_error("own_policy: no " + own[i].name);
+    out[static_cast<Eigen::Index>(i)] = joint[static_cast<Eigen::Index>(*from)];
+  }
+  return out;
 }
 
 }  // namespace laylearn

@@ -19,16 +19,39 @@ struct LayerUse {
   std::string setting;
 };
 
+// `reopen: [{layer: gait, parameters: [front_body_height, ...]}]`: parameters of a used lower
+// layer's result that this layer learns together with its own (overlapping layered learning,
+// docs/layered-learning.md). Each parameter keeps the lower layer's unit; its increment and bounds
+// are the lower layer's unless given (`{name, increment, lower, upper}`); `initial` is unused: a
+// re-opened parameter starts from the lower layer's learned value.
+struct LayerReopen {
+  std::string layer;
+  std::string setting;  // the task setting the lower result goes to (the use's)
+  std::vector<Dimension> parameters;
+};
+
 struct Layer {
   std::string name;
   LearnConfig config;  // seed and robots are the stack's; config.task holds no input settings
   std::vector<LayerUse> uses;
+  std::vector<LayerReopen> reopen;
 };
 
 // The layer's learn config with each used lower layer's result file written into its task
 // setting. `results` maps layer names to their result files. The experiment's YAML tree is
 // shared, so this changes the setting in place: call it again to hand over another file.
+// A layer that re-opens lower parameters gets the joint space (its own dimensions, then one
+// "SETTING.PARAMETER" per re-opened parameter starting from the lower result's value, clamped
+// into its bounds) and the task's `reopen:` setting (tasks/reopened_task.hpp).
 LearnConfig with_inputs(const Layer& layer,
                         const std::map<std::string, std::filesystem::path>& results);
+
+// The lower layer's policy with the re-opened parameters set to the values the upper layer
+// learned: the refined lower result (`joint` is the upper layer's result in its joint space).
+Policy refined_lower_policy(const LayerReopen& reopen, const ParameterSpace& lower_space,
+                            const Policy& lower, const ParameterSpace& joint_space,
+                            const Policy& joint);
+// The upper layer's own part of a joint policy: its own space and values.
+Policy own_policy(const Layer& layer, const ParameterSpace& joint_space, const Policy& joint);
 
 }  // namespace laylearn

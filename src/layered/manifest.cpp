@@ -49,14 +49,24 @@ void write_manifest(const std::filesystem::path& file, const Manifest& m) {
   for (const ManifestLayer& l : m.layers) {
     ojson uses = ojson::array();
     for (const LayerUse& u : l.uses) uses.push_back({{"layer", u.layer}, {"as", u.setting}});
-    layers.push_back({{"name", l.name},
-                      {"task", l.task},
-                      {"learner", l.learner},
-                      {"uses", uses},
-                      {"status", to_string(l.status)},
-                      {"dir", l.dir()},
-                      {"result", l.result()},
-                      {"result_sha256", l.result_sha256 ? ojson(*l.result_sha256) : ojson()}});
+    ojson layer = {{"name", l.name},
+                   {"task", l.task},
+                   {"learner", l.learner},
+                   {"uses", uses},
+                   {"status", to_string(l.status)},
+                   {"dir", l.dir()},
+                   {"result", l.result()},
+                   {"result_sha256", l.result_sha256 ? ojson(*l.result_sha256) : ojson()}};
+    if (!l.parts.empty()) {
+      ojson parts = ojson::array();
+      for (const ManifestPart& p : l.parts) {
+        parts.push_back({{"layer", p.layer},
+                         {"result", l.part(p.layer)},
+                         {"result_sha256", p.result_sha256 ? ojson(*p.result_sha256) : ojson()}});
+      }
+      layer["parts"] = parts;
+    }
+    layers.push_back(layer);
   }
   const ojson j = {{"format", kFormat}, {"experiment", "experiment.yaml"}, {"layers", layers}};
   write_file_atomically(file, j.dump(2) + "\n");
@@ -93,6 +103,16 @@ Manifest read_manifest(const std::filesystem::path& file) {
       ml.status = status_from(l.at("status").get<std::string>(), f);
       if (!l.at("result_sha256").is_null())
         ml.result_sha256 = l.at("result_sha256").get<std::string>();
+      if (l.contains("parts")) {
+        for (const auto& p : l.at("parts")) {
+          ManifestPart part{p.at("layer").get<std::string>(), std::nullopt};
+          if (!is_plain_folder_name(part.layer))
+            throw InputError(f, "layers[].parts[].layer", kFolderNameRule, quote_input(part.layer));
+          if (!p.at("result_sha256").is_null())
+            part.result_sha256 = p.at("result_sha256").get<std::string>();
+          ml.parts.push_back(std::move(part));
+        }
+      }
       m.layers.push_back(std::move(ml));
     }
   } catch (const nlohmann::json::exception& e) {

@@ -14,6 +14,13 @@ namespace laylearn {
 enum class LayerStatus { pending, running, finished };
 std::string to_string(LayerStatus s);
 
+// A frozen part of a layer that re-opened lower parameters: its own parameters, or a lower
+// layer's result refined by it (`layer` names which).
+struct ManifestPart {
+  std::string layer;
+  std::optional<std::string> result_sha256;  // set once the layer is finished
+};
+
 struct ManifestLayer {
   std::string name;
   std::string task;
@@ -21,9 +28,11 @@ struct ManifestLayer {
   std::vector<LayerUse> uses;
   LayerStatus status = LayerStatus::pending;
   std::optional<std::string> result_sha256;  // set once finished
+  std::vector<ManifestPart> parts;            // empty unless the layer re-opens lower parameters
   // Paths relative to the stack directory.
   std::string dir() const { return "layers/" + name; }
   std::string result() const { return dir() + "/result.yaml"; }
+  std::string part(const std::string& layer) const { return dir() + "/parts/" + layer + ".yaml"; }
 };
 
 struct Manifest {

@@ -12,6 +12,8 @@
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
+#include "core/format.hpp"
+#include "core/policy_file.hpp"
 #include "core/prefixed_lines.hpp"
 #include "eval/robot_pool.hpp"
 #include "layered/checkpoint.hpp"
@@ -26,9 +28,14 @@ namespace {
 Manifest fresh_manifest(const Experiment& e) {
   Manifest m;
   for (const Layer& l : e.layers) {
-    m.layers.push_back({l.name, l.config.task.at("name").as_string(),
+    ManifestLayer entry{l.name, l.config.task.at("name").as_string(),
                         l.config.learner.at("name").as_string(), l.uses, LayerStatus::pending,
-                        std::nullopt});
+                        std::nullopt, {}};
+    if (!l.reopen.empty()) {
+      entry.parts.push_back({l.name, std::nullopt});
+      for (const LayerReopen& r : l.reopen) entry.parts.push_back({r.layer, std::nullopt});
+    }
+    m.layers.push_back(std::move(entry));
   }
   return m;
 }
@@ -60,6 +67,12 @@ std::string start_over(const StackDirectory& dir) {
 std::string uses_text(const std::vector<LayerUse>& uses) {
   std::string s;
   for (const LayerUse& u : uses) s += (s.empty() ? "" : ", ") + u.layer + " as " + u.setting;
+  return "[" + s + "]";
+}
+
+std::string parts_text(const std::vector<ManifestPart>& parts) {
+  std::string s;
+  for (const ManifestPart& p : parts) s += (s.empty() ? "" : ", ") + p.layer;
   return "[" + s + "]";
 }
 
@@ -145,7 +158,8 @@ Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& reso
                        quote_input(l.name) + start_over(dir));
     }
     if (l.task != want.task || l.learner != want.learner ||
-        uses_text(l.uses) != uses_text(want.uses)) {
+        uses_text(l.uses) != uses_text(want.uses) ||
+        parts_text(l.parts) != parts_text(want.parts)) {
       throw InputError(file, key,
                        "layer '" + want.name + "' as experiment.yaml has it (task " + want.task +
                            ", learner " + want.learner + ", uses " + uses_text(want.uses) + ")",
@@ -176,6 +190,18 @@ Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& reso
               l.result_sha256.value_or("?") + ")",
           "a changed file (sha256 " + hash + "); put the frozen result back" + start_over(dir));
     }
+    for (const ManifestPart& p : l.parts) {
+      const fs::path part = dir.root / l.part(p.layer);
+      const std::string what = "the frozen part '" + p.layer + "' of layer '" + l.name +
+                               "' recorded in manifest.json (sha256 " +
+                               p.result_sha256.value_or("?") + ")";
+      if (!fs::exists(part, ec)) throw InputError(part.string(), "", what, "no such file" + start_over(dir));
+      const std::string part_hash = sha256_file(part);
+      if (!p.result_sha256 || *p.result_sha256 != part_hash) {
+        throw InputError(part.string(), "", what,
+                         "a changed file (sha256 " + part_hash + "); put it back" + start_over(dir));
+      }
+    }
   }
   return m;
 }
@@ -192,7 +218,49 @@ std::string describe(const Layer& l, std::size_t k, std::size_t n) {
                   "': task " + l.config.task.at("name").as_string() + ", learner " +
                   l.config.learner.at("name").as_string();
   for (const LayerUse& u : l.uses) s += ", " + u.setting + " <- layer '" + u.layer + "'";
+  for (const LayerReopen& r : l.reopen) {
+    std::vector<std::string> names;
+    for (const Dimension& d : r.parameters) names.push_back(d.name);
+    s += ", re-opening {" + join(names, ", ") + "} of layer '" + r.layer + "'";
+  }
   return s;
+}
+
+// A layer that re-opened lower parameters leaves its joint result split in two kinds of
+// frozen files beside it: its own parameters (parts/<layer>.yaml, in its own space) and each lower
+// layer's result with the re-opened parameters as it learned them (parts/<lower>.yaml, in the
+// lower layer's space, the refined lower result). Written again, identically, when a stack
+// resumes between the result and the manifest.
+void write_parts(const Experiment& e, const Layer& layer, const StackDirectory& dir,
+                 const std::map<std::string, fs::path>& results, ManifestLayer& entry) {
+  const LearnConfig joint = with_inputs(layer, results);
+  const fs::path result = results.at(layer.name);
+  const Policy policy = read_policy_file(result.string(), joint.space);
+  const std::string task = layer.config.task.at("name").as_string();
+  fs::create_directories(dir.root / entry.dir() / "parts");
+  const auto frozen = [&](const std::string& part_layer, const ParameterSpace& space,
+                          const Policy& values, const std::vector<PolicyFileField>& info) {
+    const fs::path file = dir.root / entry.part(part_layer);
+    write_policy_file(file, space, values, info);
+    for (ManifestPart& p : entry.parts) {
+      if (p.layer == part_layer) p.result_sha256 = freeze(file);
+    }
+  };
+  frozen(layer.name, layer.config.space, own_policy(layer, joint.space, policy),
+         {{"task", task}, {"layer", layer.name}, {"part_of", entry.result()}});
+  for (const LayerReopen& r : layer.reopen) {
+    const Layer* lower = nullptr;
+    for (const Layer& l : e.layers) {
+      if (l.name == r.layer) lower = &l;
+    }
+    const ParameterSpace& space = lower->config.space;
+    const Policy before = read_policy_file(results.at(r.layer).string(), space);
+    frozen(r.layer, space, refined_lower_policy(r, space, before, joint.space, policy),
+           {{"task", lower->config.task.at("name").as_string()},
+            {"layer", r.layer},
+            {"refined_by", layer.name},
+            {"part_of", entry.result()}});
+  }
 }
 
 }  // namespace
@@ -251,10 +319,17 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
     ManifestLayer& entry = *manifest.find(layer.name);
     StackLayerSummary& s = summaries[k];
     s = {layer.name, results[layer.name], freeze(results[layer.name]), learned_now};
+    if (!layer.reopen.empty()) write_parts(e, layer, dir, results, entry);
     entry.status = LayerStatus::finished;
     entry.result_sha256 = s.result_sha256;
     write_manifest(dir.manifest(), manifest);
     progress << "  frozen: " << s.result_file.string() << std::endl;
+    for (const ManifestPart& p : entry.parts) {
+      progress << "  frozen: " << (dir.root / entry.part(p.layer)).string()
+               << (p.layer == layer.name ? " (its own parameters)"
+                                         : " (layer '" + p.layer + "' refined)")
+               << std::endl;
+    }
   };
   // Starts layer k: its config when it has to be learned (now running; whether it resumes in
   // `resume_layer`), nothing when it was finished before.

@@ -11,8 +11,11 @@
 
 namespace laylearn {
 
-bool task_records_traces(const std::string& task) {
-  return task == "ball_acquisition" || task == "gait_traversal";
+bool task_records_traces(const ConfigNode& task) {
+  // A task that re-opens lower parameters builds its robots per lower policy: it keeps no traces.
+  if (task.has("reopen")) return false;
+  const std::string name = task.at("name").as_string();
+  return name == "ball_acquisition" || name == "gait_traversal";
 }
 
 LiveTracer::LiveTracer(const LearnConfig& config)

@@ -20,8 +20,8 @@ namespace laylearn {
 class Evaluator;
 class Task;
 
-// Whether trials of the task named `task` can be traced.
-bool task_records_traces(const std::string& task);
+// Whether trials of the task of this node can be traced (not when it re-opens lower parameters).
+bool task_records_traces(const ConfigNode& task);
 
 class LiveTracer {
  public:

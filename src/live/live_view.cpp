@@ -74,7 +74,7 @@ void LiveView::check(std::span<const LearnConfig* const> runs) {
                            layer_of(c, runs.size()));
     }
     const std::string task = c->task.at("name").as_string();
-    any = any || task_records_traces(task);
+    any = any || task_records_traces(c->task);
     if (tasks.find("'" + task + "'") == std::string::npos) tasks += (tasks.empty() ? "" : ", ") + ("'" + task + "'");
   }
   if (!any) {
@@ -119,8 +119,9 @@ void LiveView::update(const LearnConfig& config, const LearningProgress& p, cons
   std::string note;
   if (options_.trace && status != "finished") {
     const std::string task = config.task.at("name").as_string();
-    if (!task_records_traces(task)) {
-      note = "no live trace: task " + task + " records no traces";
+    if (!task_records_traces(config.task)) {
+      note = "no live trace: task " + task + " records no traces" +
+             (config.task.has("reopen") ? " (it re-opens lower parameters)" : "");
     } else if (p.iterations > 0) {
       if (!run->tracer) run->tracer = std::make_unique<LiveTracer>(config);
       trace = run->tracer->run(base, p.iterations, run->dir / "live-trace.jsonl");

@@ -63,6 +63,14 @@ void check_paper_stack(const Experiment& e) {
     throw InputError(file, "layers[acquisition].uses", "[gait] (the learned gait as `gait:`)",
                      acq.uses.empty() ? "no uses" : "another use");
   }
+  // The reproduction measures the paper's sequential layers; an overlapping stack is run and
+  // reported by `laylearn run`.
+  if (!gait.reopen.empty() || !acq.reopen.empty()) {
+    throw InputError(file, "layers[acquisition].reopen",
+                     "no reopen: (the paper's layers are sequential; run an overlapping stack with "
+                     "laylearn run)",
+                     "a layer that re-opens lower parameters");
+  }
 }
 
 }  // namespace

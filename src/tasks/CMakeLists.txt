@@ -7,6 +7,7 @@ add_library(laylearn_tasks
   ball_under_robot.cpp
   benchmark_tasks.cpp
   gait_traversal.cpp
+  reopened_task.cpp
   shifted_quadratic.cpp
   task_registry.cpp
   trace_store.cpp

@@ -9,6 +9,7 @@
 #include "tasks/ball_acquisition.hpp"
 #include "tasks/benchmark_tasks.hpp"
 #include "tasks/gait_traversal.hpp"
+#include "tasks/reopened_task.hpp"
 #include "tasks/shifted_quadratic.hpp"
 
 namespace laylearn {
@@ -86,6 +87,12 @@ std::unique_ptr<Task> make_task(const ConfigNode& task_node, const ParameterSpac
   const ConfigNode name = task_node.at("name");
   const Entry* e = find(name.as_string());
   if (e == nullptr) name.fail("one of the tasks {" + join(task_names(), ", ") + "}");
+  // Any task with inputs may re-open parameters of the lower results it is handed.
+  if (task_node.has("reopen")) {
+    std::vector<std::string> settings;
+    for (const TaskInput& in : e->inputs) settings.push_back(in.setting);
+    return make_reopened_task(task_node, space, config_dir, settings, e->factory);
+  }
   return e->factory(task_node, space, config_dir);
 }
 

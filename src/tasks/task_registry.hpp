@@ -21,7 +21,8 @@ struct TaskInput {
 };
 
 // `config_dir` is the folder of the config file: relative paths in the task node start there.
-// Unknown names, unknown keys and bad settings are InputErrors.
+// Unknown names, unknown keys and bad settings are InputErrors. A node with a `reopen:` key makes
+// the task with some parameters of its lower-layer results in its policy (tasks/reopened_task.hpp).
 std::unique_ptr<Task> make_task(const ConfigNode& task_node, const ParameterSpace& space,
                                 const std::filesystem::path& config_dir);
 std::vector<std::string> task_names();

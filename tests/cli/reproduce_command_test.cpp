@@ -213,6 +213,18 @@ TEST_F(ReproduceCommand, RefusesBadPlansWithStatusTwoNamingTheKey) {
   EXPECT_EQ(f.status, 2) << f.err;
   EXPECT_NE(f.err.find(other), std::string::npos) << f.err;
   EXPECT_NE(f.err.find("two layers: 'gait'"), std::string::npos) << f.err;
+  // An overlapping stack: the reproduction measures the paper's sequential layers.
+  std::string overlapping = tiny_stack();
+  const std::string uses = "    uses: [gait]\n";
+  overlapping.insert(overlapping.find(uses) + uses.size(),
+                     "    reopen: [{layer: gait, parameters: [front_body_height]}]\n");
+  const auto reopening = write("reopening-stack.yaml", overlapping).string();
+  const auto reopening_plan = write("reopening-plan.yaml", tiny_plan(reopening)).string();
+  f = run_program({"reproduce", "--plan", reopening_plan, "--out", (dir_ / "never").string()},
+                  (dir_ / "log-reopen").string());
+  EXPECT_EQ(f.status, 2) << f.err;
+  EXPECT_NE(f.err.find("no reopen: (the paper's layers are sequential"), std::string::npos)
+      << f.err;
   f = run_program({"reproduce", "--quick", "--plan", plan_, "--out", (dir_ / "never").string()},
                   (dir_ / "log-both").string());
   EXPECT_EQ(f.status, 2) << f.err;

@@ -1,0 +1,198 @@
+#include "tasks/reopened_task.hpp"
+
+#include <map>
+#include <mutex>
+#include <set>
+#include <utility>
+
+#include "core/format.hpp"
+#include "core/policy_file.hpp"
+
+namespace laylearn {
+namespace {
+
+// What a worker needs to build the inner task for any values of the re-opened parameters: its
+// own deep copies of the nodes (a worker's thread never reads YAML another thread reads).
+struct InnerRecipe {
+  TaskFactory factory;
+  ConfigNode node;                             // the inner task's node, without `reopen:`
+  std::map<std::string, ConfigNode> lowers;    // setting -> the lower policy {parameter: value}
+  ParameterSpace own;
+  std::filesystem::path dir;
+
+  InnerRecipe copy() const {
+    InnerRecipe r{factory, node.clone(), {}, own, dir};
+    for (const auto& [setting, policy] : lowers) r.lowers.emplace(setting, policy.clone());
+    return r;
+  }
+
+  // The inner task handed the lower policies with the re-opened parameters at `values`
+  // (one per entry of `reopened`, in that order).
+  std::unique_ptr<Task> build(const std::vector<ReopenedParameter>& reopened,
+                              const std::vector<double>& values) const {
+    YAML::Node n = YAML::Clone(node.yaml());
+    std::map<std::string, YAML::Node> maps;
+    for (const auto& [setting, policy] : lowers) maps[setting] = YAML::Clone(policy.yaml());
+    for (std::size_t i = 0; i < reopened.size(); ++i) {
+      maps[reopened[i].setting][reopened[i].parameter] = fmt_num(values[i]);
+    }
+    for (auto& [setting, map] : maps) n[setting] = map;
+    return factory(ConfigNode(n, std::make_shared<const std::string>(node.file()), node.path()),
+                   own, dir);
+  }
+};
+
+class ReopenedWorker final : public Worker {
+ public:
+  ReopenedWorker(InnerRecipe recipe, const std::vector<ReopenedParameter>& reopened,
+                 const std::vector<std::size_t>& own_index)
+      : recipe_(std::move(recipe)), reopened_(reopened), own_index_(own_index) {}
+
+  std::vector<TrialOutcome> evaluate(const Policy& policy, int trials, const Seed& seed,
+                                     const TrialCallback& on_trial) override {
+    std::vector<double> values;
+    for (const ReopenedParameter& r : reopened_) {
+      values.push_back(policy[static_cast<Eigen::Index>(r.index)]);
+    }
+    // A task (and its robot) per lower policy: the inner worker is a pure function of its
+    // task, policy, trials and seed, so one built for other values is never reused.
+    if (!worker_ || values != values_) {
+      worker_.reset();
+      task_ = recipe_.build(reopened_, values);
+      worker_ = task_->make_worker();
+      values_ = values;
+    }
+    Policy own(static_cast<Eigen::Index>(own_index_.size()));
+    for (std::size_t i = 0; i < own_index_.size(); ++i) {
+      own[static_cast<Eigen::Index>(i)] = policy[static_cast<Eigen::Index>(own_index_[i])];
+    }
+    return worker_->evaluate(own, trials, seed, on_trial);
+  }
+
+ private:
+  InnerRecipe recipe_;
+  std::vector<ReopenedParameter> reopened_;
+  std::vector<std::size_t> own_index_;
+  std::vector<double> values_;
+  std::unique_ptr<Task> task_;
+  std::unique_ptr<Worker> worker_;
+};
+
+class ReopenedTask final : public Task {
+ public:
+  ReopenedTask(InnerRecipe recipe, ParameterSpace space, std::vector<ReopenedParameter> reopened,
+               std::vector<std::size_t> own_index, std::unique_ptr<Task> prototype)
+      : recipe_(std::move(recipe)),
+        space_(std::move(space)),
+        reopened_(std::move(reopened)),
+        own_index_(std::move(own_index)),
+        prototype_(std::move(prototype)) {}
+
+  std::string name() const override { return prototype_->name(); }
+  const ParameterSpace& space() const override { return space_; }
+  std::string score_unit() const override { return prototype_->score_unit(); }
+  std::unique_ptr<Worker> make_worker() const override {
+    const std::lock_guard<std::mutex> guard(copy_lock_);
+    return std::make_unique<ReopenedWorker>(recipe_.copy(), reopened_, own_index_);
+  }
+  double aggregate(std::span<const TrialOutcome> trials) const override {
+    return prototype_->aggregate(trials);
+  }
+  std::optional<ValueRange> trial_value_range() const override {
+    return prototype_->trial_value_range();
+  }
+
+ private:
+  InnerRecipe recipe_;
+  ParameterSpace space_;
+  std::vector<ReopenedParameter> reopened_;
+  std::vector<std::size_t> own_index_;
+  std::unique_ptr<Task> prototype_;  // the inner task at the space's initial policy
+  mutable std::mutex copy_lock_;     // make_worker may be called from several threads
+};
+
+}  // namespace
+
+std::string reopened_dimension(const std::string& setting, const std::string& parameter) {
+  return setting + "." + parameter;
+}
+
+std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const ParameterSpace& space,
+                                         const std::filesystem::path& config_dir,
+                                         const std::vector<std::string>& input_settings,
+                                         const TaskFactory& inner) {
+  const std::string task = node.at("name").as_string();
+  const ConfigNode reopen = node.at("reopen");
+  if (!reopen.is_map() || reopen.keys().empty()) {
+    reopen.fail("a map {setting: [parameter, ...]} naming lower-layer results the task is handed");
+  }
+  InnerRecipe recipe{inner, node.clone(), {}, ParameterSpace(), config_dir};
+  YAML::Node inner_yaml = recipe.node.yaml();
+  inner_yaml.remove("reopen");
+  std::vector<ReopenedParameter> reopened;
+  std::set<std::size_t> taken;
+  for (const std::string& setting : reopen.keys()) {
+    const ConfigNode list = reopen.at(setting);
+    bool input = false;
+    for (const std::string& s : input_settings) input = input || s == setting;
+    if (!input) {
+      list.fail("a setting through which task '" + task + "' takes a lower-layer result: one of {" +
+                    join(input_settings, ", ") + "}",
+                "'" + setting + "'");
+    }
+    if (!node.has(setting)) {
+      list.fail("a lower-layer result in task." + setting + " whose parameters it re-opens",
+                "no task." + setting);
+    }
+    const PolicySetting lower = read_policy_setting(node.at(setting), config_dir);
+    recipe.lowers.emplace(setting, lower.policy.clone());
+    if (!list.is_list() || list.items().empty()) {
+      list.fail("a list of one or more parameters of the lower policy in task." + setting);
+    }
+    for (const ConfigNode& item : list.items()) {
+      const std::string parameter = item.as_string();
+      if (!lower.policy.has(parameter)) {
+        item.fail("a parameter of the lower policy {" + join(lower.policy.keys(), ", ") + "} (" +
+                      (lower.file.empty() ? "inline" : "in " + lower.file) + ")",
+                  "'" + parameter + "'");
+      }
+      const std::string dimension = reopened_dimension(setting, parameter);
+      const auto index = space.index_of(dimension);
+      if (!index) {
+        item.fail("a dimension '" + dimension +
+                      "' in the space (the re-opened parameter's place in this layer's policy)",
+                  "a space without it {" + join(space.names(), ", ") + "}");
+      }
+      if (!taken.insert(*index).second) {
+        item.fail("each parameter re-opened once", "'" + parameter + "' again");
+      }
+      reopened.push_back({setting, parameter, *index});
+    }
+  }
+  std::vector<Dimension> own;
+  std::vector<std::size_t> own_index;
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    if (taken.contains(i)) continue;
+    own.push_back(space[i]);
+    own_index.push_back(i);
+  }
+  if (own.empty()) {
+    reopen.fail("at least one parameter of the task's own in the space beside the re-opened ones",
+                "a space of re-opened parameters only");
+  }
+  recipe.own = ParameterSpace(std::move(own));
+  // Built at the initial policy and at both corners of the re-opened bounds: a lower policy the
+  // inner task refuses is refused here, not in a trial.
+  const auto at = [&](auto pick) {
+    std::vector<double> values;
+    for (const ReopenedParameter& r : reopened) values.push_back(pick(space[r.index]));
+    return recipe.build(reopened, values);
+  };
+  at([](const Dimension& d) { return d.lower; });
+  at([](const Dimension& d) { return d.upper; });
+  std::unique_ptr<Task> prototype = at([](const Dimension& d) { return d.initial; });
+  return std::make_unique<ReopenedTask>(std::move(recipe), space, std::move(reopened),
+                                        std::move(own_index), std::move(prototype));
+}
+
+}  // namespace laylearn

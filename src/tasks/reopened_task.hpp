@@ -1,0 +1,45 @@
+// A task whose policy also holds some parameters of the lower-layer results it is handed:
+// overlapping layered learning's partial concurrent form (MacAlpine & Stone 2018; `reopen:`,
+// docs/layered-learning.md). The task node is the inner task's, plus
+//   reopen: {SETTING: [PARAMETER, ...], ...}
+// where SETTING is one of the task's inputs (task_registry.hpp: `gait` of ball_acquisition) and
+// each PARAMETER a parameter of the lower policy it holds. The layer's space holds the task's own
+// parameters and one dimension "SETTING.PARAMETER" (reopened_dimension) for each re-opened one.
+// A trial of policy p runs the inner task on p's own parameters, handed the lower policy with
+// the re-opened parameters set to p's values: the same trial the inner task runs when it is
+// given that lower policy from the start.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config_node.hpp"
+#include "core/parameter_space.hpp"
+#include "core/task.hpp"
+
+namespace laylearn {
+
+// "gait.front_body_height": where re-opened parameter PARAMETER of setting SETTING sits in the
+// layer's space.
+std::string reopened_dimension(const std::string& setting, const std::string& parameter);
+
+struct ReopenedParameter {
+  std::string setting;    // the task setting that holds the lower policy
+  std::string parameter;  // the lower policy's parameter
+  std::size_t index = 0;  // its dimension in the layer's space
+};
+
+// Builds the task of `node` (which has a `reopen:` key) with `inner`, the factory of the task the
+// node names. Everything is checked now, each problem an InputError naming the key: `reopen:`
+// names input settings of the task that the node sets, parameters of their lower policies, each
+// once; the space has a dimension for each and at least one of the task's own; and the inner
+// task accepts the lower policies with the re-opened parameters at their lower and at their
+// upper bounds, so no trial can be refused later.
+std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const ParameterSpace& space,
+                                         const std::filesystem::path& config_dir,
+                                         const std::vector<std::string>& input_settings,
+                                         const TaskFactory& inner);
+
+}  // namespace laylearn

@@ -1,0 +1,122 @@
+#include "tasks/reopened_task.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "core/errors.hpp"
+#include "tasks/task_registry.hpp"
+
+namespace laylearn {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The shifted quadratic's optimum is (1 + a, b) for the lower policy (a, b) (offset x: 1): the
+// upper layer's own x, y and, re-opened, the lower layer's a.
+const ParameterSpace kJoint({{"x", "mm", 0, 1, -10, 10},
+                             {"y", "deg", 0, 1, -10, 10},
+                             {"lower.a", "mm", 2.5, 0.5, -6, 6}});
+const ParameterSpace kOwn({{"x", "mm", 0, 1, -10, 10}, {"y", "deg", 0, 1, -10, 10}});
+
+class ReopenedTaskTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("laylearn-reopened-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "lower.yaml") << "policy:\n  a: 2.5\n  b: -4\nscore: 0.5\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::unique_ptr<Task> task(const std::string& yaml, const ParameterSpace& space = kJoint) {
+    return make_task(ConfigNode::parse(yaml, "t.yaml"), space, dir_);
+  }
+  std::string error_of(const std::string& yaml, const ParameterSpace& space = kJoint) {
+    try {
+      task(yaml, space);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+  fs::path dir_;
+};
+
+constexpr const char* kTask =
+    "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+    "noise_sd: 0.5, reopen: {lower: [a]}}";
+
+TEST_F(ReopenedTaskTest, ATrialIsTheInnerTasksTrialHandedTheLowerPolicyWithThePolicysValues) {
+  const auto t = task(kTask);
+  EXPECT_EQ(t->name(), "shifted_quadratic");
+  EXPECT_EQ(t->space(), kJoint);
+  // (x, y, a) = (1, 0, 5): the same trials as the task built on the lower policy (5, -4).
+  const auto trials = t->make_worker()->evaluate(Eigen::Vector3d(1, 0, 5), 4, Seed(3), nullptr);
+  const auto inner = make_task(
+      ConfigNode::parse("{name: shifted_quadratic, lower: {a: 5, b: -4}, offset: {x: 1}, "
+                        "shift: {x: a, y: b}, noise_sd: 0.5}",
+                        "i.yaml"),
+      kOwn, dir_);
+  EXPECT_EQ(trials, inner->make_worker()->evaluate(Eigen::Vector2d(1, 0), 4, Seed(3), nullptr));
+  // Hand-worked without noise: the optimum (1 + 5, -4), so a trial at (1, 0) is -(25 + 16).
+  const auto exact = task(
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+      "reopen: {lower: [a]}}");
+  const auto worker = exact->make_worker();
+  EXPECT_EQ(worker->evaluate(Eigen::Vector3d(1, 0, 5), 1, Seed(1), nullptr)[0].value, -41.0);
+  // The same worker for another lower value: (1 + 0, -4), so -(0 + 16); and back again.
+  EXPECT_EQ(worker->evaluate(Eigen::Vector3d(1, 0, 0), 1, Seed(1), nullptr)[0].value, -16.0);
+  EXPECT_EQ(worker->evaluate(Eigen::Vector3d(1, 0, 5), 1, Seed(1), nullptr)[0].value, -41.0);
+}
+
+TEST_F(ReopenedTaskTest, WorkersOnSeveralThreadsGiveWhatOneWorkerGives) {
+  const auto t = task(kTask);
+  std::vector<std::vector<TrialOutcome>> got(4);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k) {
+    threads.emplace_back([&, k] {
+      const auto w = t->make_worker();
+      got[k] = w->evaluate(Eigen::Vector3d(k, 1, k - 2.0), 6, Seed(9).child(k), nullptr);
+    });
+  }
+  for (std::thread& th : threads) th.join();
+  const auto one = t->make_worker();
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(got[k], one->evaluate(Eigen::Vector3d(k, 1, k - 2.0), 6, Seed(9).child(k), nullptr));
+  }
+}
+
+TEST_F(ReopenedTaskTest, RefusesWhatCannotBeReopenedNamingTheKey) {
+  const std::string base =
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, ";
+  EXPECT_NE(error_of(base + "reopen: {offset: [a]}}")
+                .find("key 'reopen.offset': expected a setting through which task "
+                      "'shifted_quadratic' takes a lower-layer result: one of {lower}"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "reopen: {lower: [c]}}")
+                .find("expected a parameter of the lower policy {a, b} (in "),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "reopen: {lower: [b]}}")
+                .find("expected a dimension 'lower.b' in the space"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "reopen: {lower: [a, a]}}").find("'a' again"), std::string::npos);
+  EXPECT_NE(error_of(base + "reopen: {lower: []}}").find("a list of one or more parameters"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "reopen: {}}").find("a map {setting: [parameter, ...]}"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "reopen: {lower: [a]}}",
+                     ParameterSpace({{"lower.a", "mm", 2.5, 0.5, -6, 6}}))
+                .find("a space of re-opened parameters only"),
+            std::string::npos);
+  // A task that takes no lower results has nothing to re-open.
+  EXPECT_NE(error_of("{name: noisy_quadratic, reopen: {lower: [a]}}")
+                .find("one of {}"),
+            std::string::npos);
+  // The inner task still checks its own settings.
+  EXPECT_NE(error_of(base + "colour: red, reopen: {lower: [a]}}").find("colour"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace laylearn
