@@ -64,6 +64,7 @@ ojson report_json(const RunReport& run) {
                       {"robot_seconds", l.robot_seconds},
                       {"curve", curve},
                       {"outcomes", outcomes}};
+    if (!l.reopened.empty()) layers[l.name]["reopened"] = l.reopened;
   }
   ojson meta = {{"kind", run.kind}, {"seed", run.seed ? ojson(*run.seed) : ojson()}};
   return {{"run", meta}, {"layers", layers}};

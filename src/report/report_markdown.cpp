@@ -45,6 +45,12 @@ void layer_section(std::ostringstream& md, const LayerReport& l, std::size_t k,
      << (l.uses.empty() ? std::string("nothing (a bottom layer)")
                         : markdown_text(join(l.uses, ", ")))
      << "\n";
+  if (!l.reopened.empty()) {
+    md << "- re-opened from below, learned with its own parameters: "
+       << markdown_text(join(l.reopened, ", "))
+       << " (the refined lower result and the layer's own part are in its parts/ folder in a "
+          "stack)\n";
+  }
   if (l.final_score) {
     md << "- final score: **" << num(l.final_score->value) << "** (" << markdown_text(l.score_unit)
        << ") over "

@@ -70,6 +70,13 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
   const ConfigNode config = ConfigNode::load_file((layer_dir / "config.yaml").string());
   r.task = config.at("task").at("name").as_string();
   r.learner = config.at("learner").at("name").as_string();
+  if (const auto reopen = config.at("task").get("reopen")) {
+    for (const std::string& setting : reopen->keys()) {
+      for (const ConfigNode& p : reopen->at(setting).items()) {
+        r.reopened.push_back(setting + "." + p.as_string());
+      }
+    }
+  }
   for (const ConfigNode& d : config.at("space").items()) {
     r.policy.push_back({d.at("name").as_string(), d.get_string("unit", ""),
                         d.at("initial").as_double(), std::nullopt});

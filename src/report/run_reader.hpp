@@ -47,6 +47,9 @@ struct LayerReport {
   std::filesystem::path dir;
   std::string task, learner, score_unit;
   std::vector<std::string> uses;  // "setting <- layer"
+  // Lower-layer parameters the layer learned with its own (task.reopen): "setting.parameter",
+  // as its space names them (docs/layered-learning.md, "Overlapping layers").
+  std::vector<std::string> reopened;
   bool binary = false;            // every trial value 0 or 1: success rates, Wilson intervals
   std::vector<PolicyRow> policy;
   std::optional<ScoreEstimate> final_score;  // the final evaluation of the learned policy

@@ -154,7 +154,36 @@ TEST(ShippedExperiment, TheCheckUsesAFreshTemporaryFolderAndRemovesIt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedExperiment,
-                         ::testing::Values("paper.yaml", "paper-quick.yaml"));
+                         ::testing::Values("paper.yaml", "paper-quick.yaml",
+                                           "paper-overlapping.yaml"));
+
+// configs/paper-overlapping.yaml is configs/paper.yaml with the gait's two body heights re-opened
+// in the acquisition layer, with the gait space's increments and bounds; the layers are the same.
+TEST(ShippedExperiment, TheOverlappingPaperStackReopensTheBodyHeightsOnly) {
+  const std::string dir = std::string(LAYLEARN_SOURCE_DIR) + "/configs/";
+  const Experiment paper = read_experiment(dir + "paper.yaml");
+  const Experiment overlapping = read_experiment(dir + "paper-overlapping.yaml");
+  ASSERT_EQ(overlapping.layers.size(), 2u);
+  EXPECT_TRUE(overlapping.layers[0].reopen.empty());
+  ASSERT_EQ(overlapping.layers[1].reopen.size(), 1u);
+  const LayerReopen& r = overlapping.layers[1].reopen[0];
+  EXPECT_EQ(r.layer, "gait");
+  EXPECT_EQ(r.setting, "gait");
+  ASSERT_EQ(r.parameters.size(), 2u);
+  const ParameterSpace& gait = paper.layers[0].config.space;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Dimension& d = r.parameters[i];
+    const Dimension& g = gait[*gait.index_of(d.name)];
+    EXPECT_EQ(d.name, i == 0 ? "front_body_height" : "rear_body_height");
+    EXPECT_EQ(d.increment, g.increment);
+    EXPECT_EQ(d.lower, g.lower);
+    EXPECT_EQ(d.upper, g.upper);
+  }
+  const YAML::Node a = check_experiment(paper);
+  YAML::Node b = check_experiment(overlapping);
+  b["layers"][1].remove("reopen");
+  EXPECT_EQ(to_yaml_text(a), to_yaml_text(b));
+}
 
 TEST(ShippedExperiment, ThePaperStackHasTheLayersOfTheTwoLearnConfigs) {
   const std::string dir = std::string(LAYLEARN_SOURCE_DIR) + "/configs/";

@@ -109,6 +109,26 @@ TEST_F(Report, ReadsTheNumbersOfARunWithWilsonIntervalsForSuccessRates) {
   EXPECT_NE(md.find("![learning curve of acq](plots/acq.svg)"), std::string::npos);
 }
 
+TEST_F(Report, NamesTheLowerParametersALayerReopened) {
+  std::string config = read(dir_ / "run/config.yaml");
+  config.replace(config.find("task: {name: bernoulli, optimum: {d: 150}}"), 42,
+                 "task: {name: shifted_quadratic, lower: {a: 1, b: 2}, shift: {d: a}, "
+                 "reopen: {lower: [a, b]}}");
+  write("run/config.yaml", config);
+  std::ostringstream log;
+  const ReportFiles files = write_report(dir_ / "run", log);
+  const auto j = nlohmann::json::parse(read(files.json));
+  EXPECT_EQ(j["layers"]["acq"]["reopened"], nlohmann::json::parse(R"(["lower.a", "lower.b"])"));
+  EXPECT_NE(read(files.markdown)
+                .find("- re-opened from below, learned with its own parameters: lower.a, lower.b"),
+            std::string::npos);
+  // A layer that re-opens nothing has no such key.
+  config.replace(config.find("reopen: {lower: [a, b]}"), 23, "offset: {d: 0}");
+  write("run/config.yaml", config);
+  const ReportFiles plain = write_report(dir_ / "run", log);
+  EXPECT_FALSE(nlohmann::json::parse(read(plain.json))["layers"]["acq"].contains("reopened"));
+}
+
 TEST_F(Report, ExtrasAreMergedForTheCommandsThatAddPaperTables) {
   std::ostringstream log;
   ReportExtras extras;
