@@ -1,4 +1,4 @@
-// laylearn run CONFIG --out DIR [--seed S] [--robots R] [--resume]
+// laylearn run CONFIG --out DIR [--seed S] [--robots R] [--resume [--no-relearn]]
 #include <iostream>
 #include <optional>
 #include <string>
@@ -22,6 +22,7 @@ void add_run_command(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     std::optional<int> robots;
     bool resume = false;
+    bool no_relearn = false;
     BackendOverride backend;
     LiveFlags live;
   };
@@ -37,6 +38,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
       ->check(robots_range());
   cmd->add_flag("--resume", opt->resume, "Continue the interrupted stack in --out");
+  cmd->add_flag("--no-relearn", opt->no_relearn,
+                "With --resume: refuse an experiment that changed instead of re-learning the "
+                "layers it makes stale (a changed layer and every layer above it)");
   add_backend_options(*cmd, opt->backend);
   add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
@@ -62,7 +66,9 @@ void add_run_command(CLI::App& app) {
     with_live_view(opt->live, std::move(live),
                    [&](std::ostream& progress, LearningObserver* observer) {
                      const StackSummary s =
-                         run_stack(e, opt->out, opt->resume, progress, observer);
+                         run_stack(e, opt->out,
+                                   {.resume = opt->resume, .relearn_stale = !opt->no_relearn},
+                                   progress, observer);
                      const ReportFiles r = write_report(s.dir, progress);
                      std::cout << "learned " << s.layers.size()
                                << " layers; report: " << r.markdown.string() << std::endl;

@@ -17,10 +17,11 @@ using ojson = nlohmann::ordered_json;
 constexpr const char* kFormat = "laylearn stack manifest 1";
 
 LayerStatus status_from(const std::string& s, const std::string& file) {
-  for (LayerStatus v : {LayerStatus::pending, LayerStatus::running, LayerStatus::finished}) {
+  for (LayerStatus v : {LayerStatus::pending, LayerStatus::running, LayerStatus::finished,
+                        LayerStatus::stale}) {
     if (to_string(v) == s) return v;
   }
-  throw InputError(file, "layers[].status", "pending, running or finished", quote_input(s));
+  throw InputError(file, "layers[].status", "pending, running, finished or stale", quote_input(s));
 }
 
 }  // namespace
@@ -33,6 +34,8 @@ std::string to_string(LayerStatus s) {
       return "running";
     case LayerStatus::finished:
       return "finished";
+    case LayerStatus::stale:
+      return "stale";
   }
   return "?";
 }
@@ -57,6 +60,14 @@ void write_manifest(const std::filesystem::path& file, const Manifest& m) {
                    {"dir", l.dir()},
                    {"result", l.result()},
                    {"result_sha256", l.result_sha256 ? ojson(*l.result_sha256) : ojson()}};
+    if (l.config_sha256) layer["config_sha256"] = *l.config_sha256;
+    if (l.config_sha256) {
+      ojson inputs = ojson::array();
+      for (const auto& [lower, hash] : l.inputs) {
+        inputs.push_back({{"layer", lower}, {"result_sha256", hash}});
+      }
+      layer["inputs"] = inputs;
+    }
     if (!l.parts.empty()) {
       ojson parts = ojson::array();
       for (const ManifestPart& p : l.parts) {
@@ -103,6 +114,13 @@ Manifest read_manifest(const std::filesystem::path& file) {
       ml.status = status_from(l.at("status").get<std::string>(), f);
       if (!l.at("result_sha256").is_null())
         ml.result_sha256 = l.at("result_sha256").get<std::string>();
+      if (l.contains("config_sha256")) {
+        ml.config_sha256 = l.at("config_sha256").get<std::string>();
+        for (const auto& input : l.at("inputs")) {
+          ml.inputs.emplace_back(input.at("layer").get<std::string>(),
+                                 input.at("result_sha256").get<std::string>());
+        }
+      }
       if (l.contains("parts")) {
         for (const auto& p : l.at("parts")) {
           ManifestPart part{p.at("layer").get<std::string>(), std::nullopt};

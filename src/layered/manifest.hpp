@@ -5,13 +5,16 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "layered/layer.hpp"
 
 namespace laylearn {
 
-enum class LayerStatus { pending, running, finished };
+// stale: the layer's result was made from a config or lower results that have since changed; it
+// is being moved aside to be re-learned (docs/layered-learning.md, "Stale layers").
+enum class LayerStatus { pending, running, finished, stale };
 std::string to_string(LayerStatus s);
 
 // A frozen part of a layer that re-opened lower parameters: its own parameters, or a lower
@@ -29,6 +32,10 @@ struct ManifestLayer {
   LayerStatus status = LayerStatus::pending;
   std::optional<std::string> result_sha256;  // set once finished
   std::vector<ManifestPart> parts;            // empty unless the layer re-opens lower parameters
+  // What the finished result was made from: the SHA-256 of the layer's entry in experiment.yaml
+  // and of each used lower layer's result. Unset in manifests written before they were recorded.
+  std::optional<std::string> config_sha256;
+  std::vector<std::pair<std::string, std::string>> inputs;  // {lower layer, its result's SHA-256}
   // Paths relative to the stack directory.
   std::string dir() const { return "layers/" + name; }
   std::string result() const { return dir() + "/result.yaml"; }

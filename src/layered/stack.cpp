@@ -30,7 +30,7 @@ Manifest fresh_manifest(const Experiment& e) {
   for (const Layer& l : e.layers) {
     ManifestLayer entry{l.name, l.config.task.at("name").as_string(),
                         l.config.learner.at("name").as_string(), l.uses, LayerStatus::pending,
-                        std::nullopt, {}};
+                        std::nullopt, {}, std::nullopt, {}};
     if (!l.reopen.empty()) {
       entry.parts.push_back({l.name, std::nullopt});
       for (const LayerReopen& r : l.reopen) entry.parts.push_back({r.layer, std::nullopt});
@@ -106,11 +106,107 @@ void check_unrecorded_result(const StackDirectory& dir, const ManifestLayer& l,
   }
 }
 
-// Everything --resume needs checked before a file changes: the same experiment (robots aside),
-// a manifest of the same layers, every frozen result still the one that was frozen, and every
-// result not yet recorded the one its layer wrote.
+// The SHA-256 of layer k's entry in the resolved experiment: what its result is made from,
+// besides the lower results it uses.
+std::string layer_config_sha256(const YAML::Node& resolved, std::size_t k) {
+  return sha256_hex(to_yaml_text(resolved["layers"][k]));
+}
+
+// Which layers of a resumed stack are stale, and why, in training order. A layer is stale when
+// its entry of the experiment changed (or the experiment's seed did), when the manifest records it
+// as stale (a re-learning was interrupted) or as made from another config or other lower results
+// than it has now, or when it uses a stale layer. The layers themselves (names, order) must stay.
+struct Staleness {
+  std::vector<std::string> layers;
+  std::map<std::string, std::string> why;
+  std::string first_key;  // the first changed key of the experiment, if any
+  bool contains(const std::string& name) const { return why.contains(name); }
+};
+
+Staleness find_stale(const StackDirectory& dir, const YAML::Node& saved,
+                     const YAML::Node& resolved, const Experiment& e,
+                     const std::optional<Manifest>& manifest) {
+  Staleness st;
+  const std::string file = dir.experiment().string();
+  std::vector<std::string> saved_names, names;
+  if (saved["layers"].IsSequence()) {
+    for (const YAML::Node& l : saved["layers"]) {
+      saved_names.push_back(l["name"].IsScalar() ? l["name"].Scalar() : "?");
+    }
+  }
+  for (const Layer& l : e.layers) names.push_back(l.name);
+  if (saved_names != names) {
+    throw InputError(file, "layers",
+                     "the layers of the experiment given now, in its order {" + join(names, ", ") +
+                         "} (a resumed stack keeps its layers)",
+                     "{" + join(saved_names, ", ") + "}" + start_over(dir));
+  }
+  const auto mark = [&](const std::string& name, const std::string& why) {
+    if (!st.why.contains(name)) st.why[name] = why;
+  };
+  YAML::Node a = YAML::Clone(saved), b = YAML::Clone(resolved);
+  a.remove("layers");
+  b.remove("layers");
+  const std::string top = first_config_difference(a, b);
+  st.first_key = top;
+  for (std::size_t k = 0; k < e.layers.size(); ++k) {
+    const std::string& name = e.layers[k].name;
+    if (!top.empty()) mark(name, "the experiment's " + top + " changed");
+    const std::string d = first_config_difference(saved["layers"][k], resolved["layers"][k]);
+    if (!d.empty()) {
+      const std::string key = "layers[" + std::to_string(k) + "]" + (d.empty() ? "" : "." + d);
+      if (st.first_key.empty()) st.first_key = key;
+      mark(name, "its config changed at " + key);
+    }
+  }
+  std::map<std::string, std::string> result_hash;
+  if (manifest) {
+    for (const ManifestLayer& l : manifest->layers) {
+      if (l.result_sha256) result_hash[l.name] = *l.result_sha256;
+    }
+    for (std::size_t k = 0; k < manifest->layers.size() && k < e.layers.size(); ++k) {
+      const ManifestLayer& l = manifest->layers[k];
+      if (l.status == LayerStatus::stale) {
+        mark(l.name, "manifest.json records it as stale (its re-learning was interrupted)");
+      }
+      if (l.status != LayerStatus::finished || !l.config_sha256) continue;
+      if (*l.config_sha256 != layer_config_sha256(resolved, k)) {
+        mark(l.name, "its result was made from another config (manifest.json's config_sha256)");
+      }
+      for (const auto& [lower, hash] : l.inputs) {
+        const auto it = result_hash.find(lower);
+        if (it == result_hash.end() || it->second != hash) {
+          mark(l.name, "its result was made from another result of layer '" + lower + "'");
+        }
+      }
+    }
+  }
+  // Upwards: a layer made from a stale layer's result is stale too (training order puts every
+  // layer after those it uses).
+  for (const Layer& l : e.layers) {
+    for (const LayerUse& u : l.uses) {
+      if (st.contains(u.layer)) mark(l.name, "it uses layer '" + u.layer + "', which is stale");
+    }
+    if (st.contains(l.name)) st.layers.push_back(l.name);
+  }
+  return st;
+}
+
+std::string stale_text(const Staleness& st) {
+  std::string s;
+  for (const std::string& n : st.layers) {
+    s += (s.empty() ? "" : "; ") + ("'" + n + "' (" + st.why.at(n) + ")");
+  }
+  return s;
+}
+
+// Everything --resume needs checked before a file changes: the same layers, each either stale
+// (to be re-learned when `relearn` allows it, refused otherwise) or with the same config (robots
+// aside); a manifest of the same layers; every frozen result of a layer that is not stale still
+// the one that was frozen, and every result not yet recorded the one its layer wrote.
 Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& resolved,
-                               const Experiment& e, std::ostream& progress) {
+                               const Experiment& e, bool relearn, std::ostream& progress,
+                               Staleness& stale) {
   std::error_code ec;
   if (!fs::is_directory(dir.root, ec) || !fs::exists(dir.experiment(), ec)) {
     throw InputError(
@@ -118,12 +214,15 @@ Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& reso
         fs::is_directory(dir.root, ec) ? "no experiment.yaml in it" : "no such directory");
   }
   const ConfigNode saved = ConfigNode::load_file(dir.experiment().string());
-  const std::string difference = first_config_difference(saved.yaml(), resolved);
-  if (!difference.empty()) {
-    throw InputError(
-        dir.experiment().string(), difference,
-        "the same value as the experiment given now (a resumed stack keeps its config)",
-        "a different value");
+  std::optional<Manifest> recorded;
+  if (fs::exists(dir.manifest(), ec)) recorded = read_manifest(dir.manifest());
+  stale = find_stale(dir, saved.yaml(), resolved, e, recorded);
+  if (!stale.layers.empty() && !relearn) {
+    throw InputError(dir.experiment().string(), stale.first_key,
+                     "the same value as the experiment given now (a resumed stack keeps its "
+                     "config; laylearn run --resume without --no-relearn re-learns the stale "
+                     "layers: " + stale_text(stale) + ")",
+                     "a different value");
   }
   const Manifest fresh = fresh_manifest(e);
   if (!fs::exists(dir.manifest(), ec)) {
@@ -139,7 +238,7 @@ Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& reso
     }
     return fresh;
   }
-  Manifest m = read_manifest(dir.manifest());
+  Manifest m = *recorded;
   const std::string file = dir.manifest().string();
   if (m.layers.size() != fresh.layers.size()) {
     throw InputError(file, "layers", std::to_string(fresh.layers.size()) + " layers",
@@ -157,6 +256,8 @@ Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& reso
       throw InputError(file, key + ".name", quote_input(want.name),
                        quote_input(l.name) + start_over(dir));
     }
+    // A stale layer is re-learned from its new config: what its old run left is set aside.
+    if (stale.contains(l.name)) continue;
     if (l.task != want.task || l.learner != want.learner ||
         uses_text(l.uses) != uses_text(want.uses) ||
         parts_text(l.parts) != parts_text(want.parts)) {
@@ -204,6 +305,45 @@ Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& reso
     }
   }
   return m;
+}
+
+// Sets the stale layers aside so they are learned again from the experiment given now, in an
+// order that no interruption can turn into a mix of old and new: (1) the manifest marks them
+// stale (a later resume treats them as stale whatever experiment.yaml says); (2) their folders
+// move to DIR/stale/<layer>-<n>; (3) experiment.yaml becomes the new experiment; (4) the
+// manifest has them pending.
+void retire_stale(const StackDirectory& dir, Manifest& m, const Manifest& fresh,
+                  const Staleness& st, const YAML::Node& resolved, std::ostream& progress) {
+  if (st.layers.empty() && !st.first_key.empty()) {
+    throw std::logic_error("retire_stale: a changed experiment without stale layers");
+  }
+  if (st.layers.empty()) return;
+  progress << "stale: " << stale_text(st) << std::endl;
+  for (const std::string& name : st.layers) {
+    if (ManifestLayer* l = m.find(name)) l->status = LayerStatus::stale;
+  }
+  if (fs::exists(dir.manifest())) write_manifest(dir.manifest(), m);
+  for (const std::string& name : st.layers) {
+    const fs::path from = dir.layer(name);
+    if (!fs::exists(from)) continue;
+    fs::path to;
+    for (int k = 1;; ++k) {
+      to = dir.root / "stale" / (name + "-" + std::to_string(k));
+      if (!fs::exists(to)) break;
+    }
+    fs::create_directories(to.parent_path());
+    fs::rename(from, to);
+    progress << "  layer '" << name << "': its earlier run is now " << to.string() << std::endl;
+  }
+  write_file_atomically(dir.experiment(), to_yaml_text(resolved));
+  for (const std::string& name : st.layers) {
+    ManifestLayer* l = m.find(name);
+    const auto it = std::find_if(fresh.layers.begin(), fresh.layers.end(),
+                                 [&](const ManifestLayer& f) { return f.name == name; });
+    if (l != nullptr && it != fresh.layers.end()) *l = *it;
+  }
+  if (m.layers.empty()) m = fresh;
+  write_manifest(dir.manifest(), m);
 }
 
 // A finished layer is never changed again: read-only, and its fingerprint in the manifest.
@@ -285,11 +425,20 @@ Experiment read_experiment(const StackRequest& req) {
 
 StackSummary run_stack(const StackRequest& req, std::ostream& progress,
                        LearningObserver* observer) {
-  return run_stack(read_experiment(req), req.out, req.resume, progress, observer);
+  return run_stack(read_experiment(req), req.out,
+                   {.resume = req.resume, .relearn_stale = req.relearn_stale}, progress,
+                   observer);
 }
 
 StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
                        std::ostream& progress, LearningObserver* observer) {
+  return run_stack(e, out, StackResume{.resume = resume, .relearn_stale = false}, progress,
+                   observer);
+}
+
+StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how,
+                       std::ostream& progress, LearningObserver* observer) {
+  const bool resume = how.resume;
   const YAML::Node resolved = check_experiment(e);
   if (observer != nullptr) {
     std::vector<const LearnConfig*> configs;
@@ -299,7 +448,9 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
   const StackDirectory dir{fs::absolute(out).lexically_normal()};
   Manifest manifest;
   if (resume) {
-    manifest = check_resumable_stack(dir, resolved, e, progress);
+    Staleness stale;
+    manifest = check_resumable_stack(dir, resolved, e, how.relearn_stale, progress, stale);
+    retire_stale(dir, manifest, fresh_manifest(e), stale, resolved, progress);
   } else {
     check_new_stack_directory(dir);
     manifest = fresh_manifest(e);
@@ -319,6 +470,11 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, bool resume,
     ManifestLayer& entry = *manifest.find(layer.name);
     StackLayerSummary& s = summaries[k];
     s = {layer.name, results[layer.name], freeze(results[layer.name]), learned_now};
+    entry.config_sha256 = layer_config_sha256(resolved, k);
+    entry.inputs.clear();
+    for (const LayerUse& u : layer.uses) {
+      entry.inputs.emplace_back(u.layer, manifest.find(u.layer)->result_sha256.value_or(""));
+    }
     if (!layer.reopen.empty()) write_parts(e, layer, dir, results, entry);
     entry.status = LayerStatus::finished;
     entry.result_sha256 = s.result_sha256;

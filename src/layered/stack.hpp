@@ -26,6 +26,14 @@ struct StackRequest {
   std::optional<int> robots;          // overrides the experiment's robots
   bool resume = false;
   BackendOverride backend = {};  // over the experiment's backend (eval/backend.hpp)
+  // With `resume`: re-learn the layers the experiment given now makes stale (a changed layer and
+  // every layer above it) instead of refusing (docs/layered-learning.md, "Stale layers").
+  bool relearn_stale = false;
+};
+
+struct StackResume {
+  bool resume = false;
+  bool relearn_stale = false;
 };
 
 struct StackLayerSummary {
@@ -59,6 +67,9 @@ StackSummary run_stack(const StackRequest& request, std::ostream& progress,
 // stack of three gait/acquisition pairs from one experiment file.
 StackSummary run_stack(const Experiment& experiment, const std::filesystem::path& out, bool resume,
                        std::ostream& progress, LearningObserver* observer = nullptr);
+StackSummary run_stack(const Experiment& experiment, const std::filesystem::path& out,
+                       StackResume how, std::ostream& progress,
+                       LearningObserver* observer = nullptr);
 
 // The experiment read with the request's overrides applied.
 Experiment read_experiment(const StackRequest& request);

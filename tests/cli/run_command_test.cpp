@@ -85,6 +85,28 @@ TEST_F(RunCommand, RunsATwoLayerStackEndToEndToAReport) {
   EXPECT_NE(again.err.find("already holds a stack run"), std::string::npos) << again.err;
 }
 
+TEST_F(RunCommand, AResumedStackWhoseExperimentChangedRelearnsTheStaleLayersOrRefuses) {
+  const auto cfg = write("two.yaml", testing::two_layer_experiment()).string();
+  ASSERT_EQ(run(cfg, "out").status, 0);
+  std::string changed = testing::two_layer_experiment();
+  const auto second = changed.find("final_trials: 20", changed.find("final_trials: 20") + 1);
+  changed.replace(second, 16, "final_trials: 21");
+  const auto changed_cfg = write("changed.yaml", changed).string();
+  const std::string manifest = read(dir_ / "out/manifest.json");
+  const auto refused = run(changed_cfg, "out", {"--resume", "--no-relearn"});
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("layers[1].final_trials"), std::string::npos) << refused.err;
+  EXPECT_EQ(read(dir_ / "out/manifest.json"), manifest);
+  const auto relearned = run(changed_cfg, "out", {"--resume"});
+  ASSERT_EQ(relearned.status, 0) << relearned.err;
+  EXPECT_NE(relearned.err.find("stale: 'top' (its config changed at layers[1].final_trials)"),
+            std::string::npos)
+      << relearned.err;
+  const auto report = nlohmann::json::parse(read(dir_ / "out/report.json"));
+  EXPECT_EQ(report["layers"]["top"]["final_score"]["trials"], 21);
+  EXPECT_TRUE(fs::exists(dir_ / "out/stale/top-1/result.yaml"));
+}
+
 TEST_F(RunCommand, AStackKilledInEitherLayerOrBetweenResumesToTheSameResultsAndReport) {
   const auto cfg = write("two.yaml", testing::two_layer_experiment(2)).string();
   ASSERT_EQ(run(cfg, "whole").status, 0);
