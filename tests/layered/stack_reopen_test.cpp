@@ -174,6 +174,38 @@ TEST_F(StackReopen, RefusesBadReopensBeforeAnyWork) {
   EXPECT_NE(error.find("no task.reopen in a stack"), std::string::npos) << error;
 }
 
+// configs/overlapping-quadratic.yaml: the upper task also prefers the lower parameters at (0, 0),
+// so with the lower layer frozen at about (3, -2) the best it can do is about -13, while the layer
+// that re-opens them can reach 0. Scored without noise from the learned policies.
+TEST_F(StackReopen, OnABenchmarkNeedingTheLowerMovedReopeningReachesTheOptimumSequentialCannot) {
+  std::ostringstream progress;
+  const fs::path out = dir_ / "oq";
+  run_stack({.config = fs::path(LAYLEARN_SOURCE_DIR) / "configs/overlapping-quadratic.yaml",
+             .out = out,
+             .seed = {},
+             .robots = {},
+             .resume = false},
+            progress);
+  const auto value = [](double x, double y, double a, double b) {
+    return -((x - (1 + a)) * (x - (1 + a)) + (y - b) * (y - b) + a * a + b * b);
+  };
+  const ConfigNode bottom = policy(out / "layers/bottom/result.yaml");
+  const ConfigNode top = policy(out / "layers/top/result.yaml");
+  const ConfigNode reopened = policy(out / "layers/top_reopened/result.yaml");
+  const double sequential = value(top.at("x").as_double(), top.at("y").as_double(),
+                                  bottom.at("a").as_double(), bottom.at("b").as_double());
+  const double overlapping =
+      value(reopened.at("x").as_double(), reopened.at("y").as_double(),
+            reopened.at("lower.a").as_double(), reopened.at("lower.b").as_double());
+  // The sequential layer's ceiling is -(a^2 + b^2) of the frozen lower policy.
+  const double ceiling = -(bottom.at("a").as_double() * bottom.at("a").as_double() +
+                           bottom.at("b").as_double() * bottom.at("b").as_double());
+  EXPECT_LE(sequential, ceiling);
+  EXPECT_LT(ceiling, -5.0);
+  EXPECT_GT(overlapping, -3.0);
+  EXPECT_GT(overlapping, ceiling + 5.0);
+}
+
 TEST_F(StackReopen, ALowerParameterIsReopenedByOneLayerOnly) {
   std::string e = reopening_experiment("    reopen:\n      - {layer: base, parameters: [a]}\n");
   e += R"(  - name: side

@@ -53,6 +53,18 @@ TEST_F(ShiftedQuadraticTest, TheOptimumIsTheOffsetPlusTheLowerPolicysValues) {
   EXPECT_EQ(dynamic_cast<const ShiftedQuadratic&>(*only_x).optimum(), Eigen::Vector2d(-4, 0));
 }
 
+TEST_F(ShiftedQuadraticTest, APreferenceOnTheLowerPolicyCostsEveryTrialItsSquaredDistance) {
+  // lower (2.5, -4), prefer a: 1, b: -4: a penalty of 1.5^2 + 0 = 2.25 on top of the quadratic.
+  const auto t = task("{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, "
+                      "shift: {x: a, y: b}, prefer: {a: 1, b: -4}}");
+  EXPECT_EQ(dynamic_cast<const ShiftedQuadratic&>(*t).penalty(), 2.25);
+  const auto at_optimum = t->make_worker()->evaluate(Eigen::Vector2d(3.5, -4), 1, Seed(1), nullptr);
+  EXPECT_EQ(at_optimum[0].value, -2.25);
+  EXPECT_NE(error_of("{name: shifted_quadratic, lower: lower.yaml, shift: {x: a}, prefer: {c: 1}}")
+                .find("key 'prefer.c': expected a target for a parameter of the lower policy {a, b}"),
+            std::string::npos);
+}
+
 TEST_F(ShiftedQuadraticTest, TheLowerPolicyMayBeWrittenInline) {
   const auto t = task("{name: shifted_quadratic, lower: {a: 2.5, b: -4}, offset: {x: 1}, "
                       "shift: {x: a, y: b}}");

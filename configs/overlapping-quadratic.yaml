@@ -1,0 +1,45 @@
+# Overlapping against sequential layered learning on a benchmark whose answer is known
+# (docs/layered-learning.md, "Overlapping layers"). The bottom layer learns the optimum
+# (a, b) = (3, -2) of a noisy quadratic. Both upper layers learn the shifted quadratic whose
+# optimum is the bottom layer's policy moved by (1, 0), and which also prefers the bottom layer's
+# parameters at (0, 0): each trial loses a^2 + b^2. `top` is sequential (the bottom layer frozen)
+# and can do no better than about -13. `top_reopened` re-opens a and b, so it can reach 0, at
+# (x, y, a, b) = (1, 0, 0, 0). Both learn with the same learner, iterations and trials. About a
+# second on 2 cores.
+#   laylearn run configs/overlapping-quadratic.yaml --out runs/overlapping-quadratic
+seed: 1
+robots: 2
+layers:
+  - name: bottom
+    task: {name: noisy_quadratic, optimum: {a: 3, b: -2}, noise_sd: 1}
+    space:
+      - {name: a, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: b, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 15}
+    final_trials: 30
+  - name: top
+    uses: [bottom]
+    task: {name: shifted_quadratic, offset: {x: 1}, shift: {x: a, y: b}, prefer: {a: 0, b: 0},
+           noise_sd: 1}
+    space:
+      - {name: x, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 30}
+    final_trials: 30
+  - name: top_reopened
+    uses: [bottom]
+    reopen:
+      - {layer: bottom, parameters: [a, b]}
+    task: {name: shifted_quadratic, offset: {x: 1}, shift: {x: a, y: b}, prefer: {a: 0, b: 0},
+           noise_sd: 1}
+    space:
+      - {name: x, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 30}
+    final_trials: 30
