@@ -15,6 +15,8 @@
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/prefixed_lines.hpp"
+#include "eval/measurement.hpp"
+#include "tasks/task_registry.hpp"
 #include "eval/robot_pool.hpp"
 #include "layered/checkpoint.hpp"
 #include "layered/learning_observer.hpp"
@@ -369,37 +371,92 @@ std::string describe(const Layer& l, std::size_t k, std::size_t n) {
 // A layer that re-opened lower parameters leaves its joint result split in two kinds of
 // frozen files beside it: its own parameters (parts/<layer>.yaml, in its own space) and each lower
 // layer's result with the re-opened parameters as it learned them (parts/<lower>.yaml, in the
-// lower layer's space, the refined lower result). Written again, identically, when a stack
-// resumes between the result and the manifest.
-void write_parts(const Experiment& e, const Layer& layer, const StackDirectory& dir,
-                 const std::map<std::string, fs::path>& results, ManifestLayer& entry) {
-  const LearnConfig joint = with_inputs(layer, results);
-  const fs::path result = results.at(layer.name);
-  const Policy policy = read_policy_file(result.string(), joint.space);
-  const std::string task = layer.config.task.at("name").as_string();
-  fs::create_directories(dir.root / entry.dir() / "parts");
-  const auto frozen = [&](const std::string& part_layer, const ParameterSpace& space,
-                          const Policy& values, const std::vector<PolicyFileField>& info) {
-    const fs::path file = dir.root / entry.part(part_layer);
-    write_policy_file(file, space, values, info);
-    for (ManifestPart& p : entry.parts) {
-      if (p.layer == part_layer) p.result_sha256 = freeze(file);
-    }
-  };
-  frozen(layer.name, layer.config.space, own_policy(layer, joint.space, policy),
-         {{"task", task}, {"layer", layer.name}, {"part_of", entry.result()}});
+// lower layer's space, the refined lower result), measured in the lower layer's own task on the
+// trials of the lower layer's final evaluation (same seed, same number), so its score stands
+// beside the score of the lower layer's own result; each of those trials goes to
+// parts/<lower>-trials.jsonl. Written again, identically, when a stack resumes between the
+// result and the manifest.
+struct PartsPlan {
+  LearnConfig joint;  // the layer's config with its inputs and the joint space
+  std::vector<std::pair<const Layer*, LearnConfig>> lowers;  // each re-opened lower layer's
+};
+
+// Reads the shared experiment tree (with_inputs writes into it): call it holding the stack's lock
+// when layers learn at the same time. The configs it returns are the caller's own.
+PartsPlan plan_parts(const Experiment& e, const Layer& layer,
+                     const std::map<std::string, fs::path>& results) {
+  PartsPlan plan{with_inputs(layer, results), {}};
+  plan.joint.task = plan.joint.task.clone();
   for (const LayerReopen& r : layer.reopen) {
-    const Layer* lower = nullptr;
     for (const Layer& l : e.layers) {
-      if (l.name == r.layer) lower = &l;
+      if (l.name != r.layer) continue;
+      LearnConfig c = with_inputs(l, results);
+      c.task = c.task.clone();
+      c.learner = c.learner.clone();
+      plan.lowers.emplace_back(&l, std::move(c));
     }
-    const ParameterSpace& space = lower->config.space;
-    const Policy before = read_policy_file(results.at(r.layer).string(), space);
-    frozen(r.layer, space, refined_lower_policy(r, space, before, joint.space, policy),
-           {{"task", lower->config.task.at("name").as_string()},
-            {"layer", r.layer},
-            {"refined_by", layer.name},
-            {"part_of", entry.result()}});
+  }
+  return plan;
+}
+
+void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
+                 const StackDirectory& dir, const std::map<std::string, fs::path>& results,
+                 RobotPool* pool, std::ostream& progress) {
+  const ManifestLayer paths{layer.name, {}, {}, {}, LayerStatus::pending, {}, {}, {}, {}};
+  const Policy policy = read_policy_file(results.at(layer.name).string(), plan.joint.space);
+  fs::create_directories(dir.root / paths.dir() / "parts");
+  write_policy_file(dir.root / paths.part(layer.name), layer.config.space,
+                    own_policy(layer, plan.joint.space, policy),
+                    {{"task", layer.config.task.at("name").as_string()},
+                     {"layer", layer.name},
+                     {"part_of", paths.result()}});
+  for (std::size_t i = 0; i < layer.reopen.size(); ++i) {
+    const LayerReopen& r = layer.reopen[i];
+    const auto& [lower, config] = plan.lowers.at(i);
+    const fs::path original = results.at(r.layer);
+    const Policy refined = refined_lower_policy(r, config.space,
+                                                read_policy_file(original.string(), config.space),
+                                                plan.joint.space, policy);
+    // The lower layer's own final evaluation: its seed, its number of trials.
+    const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
+    const EvalJob job{refined, config.final_trials, Seed(e.seed).child(r.layer).child("final")};
+    std::unique_ptr<Evaluator> evaluator;
+    if (pool != nullptr) {
+      evaluator = std::make_unique<PoolEvaluator>(*pool, *task);
+    } else {
+      evaluator = MeasuringRobots(*task, config.backend, config.task, config.dir(), config.robots,
+                                  &progress)
+                      .evaluator;
+    }
+    const EvalResult measured = evaluator->evaluate(std::span(&job, 1), {})[0];
+    std::string trials;
+    for (std::size_t t = 0; t < measured.trials.size(); ++t) {
+      const TrialOutcome& o = measured.trials[t];
+      const nlohmann::ordered_json line = {{"trial", t},
+                                           {"value", o.value},
+                                           {"robot_seconds", o.robot_seconds},
+                                           {"detail", o.detail}};
+      trials += line.dump() + "\n";
+    }
+    write_file_atomically(dir.root / paths.dir() / "parts" / (r.layer + "-trials.jsonl"), trials);
+    const ConfigNode own_result = ConfigNode::load_file(original.string());
+    const double before = own_result.at("score").as_double();
+    write_policy_file(dir.root / paths.part(r.layer), config.space, refined,
+                      {{"task", task->name()},
+                       {"layer", r.layer},
+                       {"refined_by", layer.name},
+                       {"part_of", paths.result()},
+                       {"score", measured.score},
+                       {"score_unit", task->score_unit()},
+                       {"trials", std::int64_t{config.final_trials}},
+                       {"robot_seconds", measured.robot_seconds},
+                       {"score_of_the_original", before},
+                       {"measured_on", "the trials of layer '" + r.layer +
+                                           "''s final evaluation (the same seed and number)"}});
+    progress << "  layer '" << r.layer << "' as layer '" << layer.name
+             << "' refined it: score " << fmt_num(measured.score) << " (" << task->score_unit()
+             << ") over " << config.final_trials << " trials; its own result: "
+             << fmt_num(before) << std::endl;
   }
 }
 
@@ -475,7 +532,7 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
     for (const LayerUse& u : layer.uses) {
       entry.inputs.emplace_back(u.layer, manifest.find(u.layer)->result_sha256.value_or(""));
     }
-    if (!layer.reopen.empty()) write_parts(e, layer, dir, results, entry);
+    for (ManifestPart& p : entry.parts) p.result_sha256 = freeze(dir.root / entry.part(p.layer));
     entry.status = LayerStatus::finished;
     entry.result_sha256 = s.result_sha256;
     write_manifest(dir.manifest(), manifest);
@@ -503,6 +560,9 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
     // A result already on disk means the run ended after writing it but before the manifest
     // (check_unrecorded_result made sure it is the layer's own).
     if (fs::exists(results[layer.name])) {
+      if (!layer.reopen.empty()) {
+        write_parts(plan_parts(e, layer, results), e, layer, dir, results, nullptr, progress);
+      }
       finish(k, false);
       return std::nullopt;
     }
@@ -540,6 +600,10 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
       if (!config) continue;
       run_learning(*config, dir.layer(e.layers[k].name), resume_layer, progress,
                    {.pool = nullptr, .observer = observer, .label = label(k)});
+      const Layer& layer = e.layers[k];
+      if (!layer.reopen.empty()) {
+        write_parts(plan_parts(e, layer, results), e, layer, dir, results, nullptr, progress);
+      }
       finish(k, true);
     }
     return {dir.root, summaries};
@@ -590,6 +654,15 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
             PrefixedLines lines(progress, lock, "[" + e.layers[k].name + "] ");
             run_learning(config, dir.layer(e.layers[k].name), resume_layer, lines,
                          {.pool = &pool, .observer = observer, .label = label(k)});
+            const Layer& layer = e.layers[k];
+            if (!layer.reopen.empty()) {
+              std::optional<PartsPlan> plan;
+              {
+                const std::lock_guard<std::mutex> guard(lock);
+                plan.emplace(plan_parts(e, layer, results));
+              }
+              write_parts(*plan, e, layer, dir, results, &pool, lines);
+            }
           } catch (...) {
             error = std::current_exception();
           }

@@ -65,6 +65,12 @@ ojson report_json(const RunReport& run) {
                       {"curve", curve},
                       {"outcomes", outcomes}};
     if (!l.reopened.empty()) layers[l.name]["reopened"] = l.reopened;
+    for (const LayerReport::Refined& f : l.refined) {
+      layers[l.name]["refined"][f.layer] = {{"score", f.score},
+                                            {"score_unit", f.score_unit},
+                                            {"trials", f.trials},
+                                            {"score_of_the_original", f.score_of_the_original}};
+    }
   }
   ojson meta = {{"kind", run.kind}, {"seed", run.seed ? ojson(*run.seed) : ojson()}};
   return {{"run", meta}, {"layers", layers}};

@@ -51,6 +51,12 @@ void layer_section(std::ostringstream& md, const LayerReport& l, std::size_t k,
        << " (the refined lower result and the layer's own part are in its parts/ folder in a "
           "stack)\n";
   }
+  for (const LayerReport::Refined& f : l.refined) {
+    md << "- layer " << markdown_text(f.layer) << " as this layer refined it: **"
+       << num(f.score) << "** (" << markdown_text(f.score_unit) << ") over " << f.trials
+       << " trials of its final evaluation, against " << num(f.score_of_the_original)
+       << " for its own result\n";
+  }
   if (l.final_score) {
     md << "- final score: **" << num(l.final_score->value) << "** (" << markdown_text(l.score_unit)
        << ") over "

@@ -76,6 +76,22 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
         r.reopened.push_back(setting + "." + p.as_string());
       }
     }
+    std::error_code ec;
+    std::vector<fs::path> parts;
+    if (fs::is_directory(layer_dir / "parts", ec)) {
+      for (const auto& f : fs::directory_iterator(layer_dir / "parts")) {
+        if (f.path().extension() == ".yaml") parts.push_back(f.path());
+      }
+    }
+    std::sort(parts.begin(), parts.end());
+    for (const fs::path& f : parts) {
+      const ConfigNode part = ConfigNode::load_file(f.string());
+      if (!part.has("refined_by") || !part.has("score")) continue;
+      r.refined.push_back({part.at("layer").as_string(), part.at("score_unit").as_string(),
+                           part.at("score").as_double(),
+                           part.at("score_of_the_original").as_double(),
+                           static_cast<long>(part.at("trials").as_int())});
+    }
   }
   for (const ConfigNode& d : config.at("space").items()) {
     r.policy.push_back({d.at("name").as_string(), d.get_string("unit", ""),

@@ -50,6 +50,14 @@ struct LayerReport {
   // Lower-layer parameters the layer learned with its own (task.reopen): "setting.parameter",
   // as its space names them (docs/layered-learning.md, "Overlapping layers").
   std::vector<std::string> reopened;
+  // In a stack, each lower layer's result as this layer refined it (parts/<lower>.yaml), measured
+  // in the lower layer's task on the trials of its final evaluation, beside its own result's score.
+  struct Refined {
+    std::string layer, score_unit;
+    double score = 0, score_of_the_original = 0;
+    long trials = 0;
+  };
+  std::vector<Refined> refined;
   bool binary = false;            // every trial value 0 or 1: success rates, Wilson intervals
   std::vector<PolicyRow> policy;
   std::optional<ScoreEstimate> final_score;  // the final evaluation of the learned policy

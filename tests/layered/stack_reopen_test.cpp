@@ -4,12 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
 #include "core/sha256.hpp"
 #include "layered/stack.hpp"
+#include "tasks/task_registry.hpp"
 #include "run_fixture.hpp"
 #include "stack_fixture.hpp"
 
@@ -92,10 +94,26 @@ TEST_F(StackReopen, TheUpperLayerLearnsTheReopenedParametersAndFreezesTheRefined
   EXPECT_EQ(refined.at("b").as_double(), joint.at("lower.b").as_double());
   // The learning moved them (a run that ignored them would leave base's values).
   EXPECT_NE(refined.at("a").as_double(), base.at("a").as_double());
-  EXPECT_EQ(ConfigNode::load_file((layer / "parts/base.yaml").string())
-                .at("refined_by")
-                .as_string(),
-            "top");
+  const ConfigNode part = ConfigNode::load_file((layer / "parts/base.yaml").string());
+  EXPECT_EQ(part.at("refined_by").as_string(), "top");
+  // The refined lower result measured in the lower layer's task on the trials of its final
+  // evaluation (seed S/base/final, its 20 trials), beside the score of its own result.
+  const auto base_task = make_task(
+      ConfigNode::parse("{name: noisy_quadratic, optimum: {a: 3, b: -2}, noise_sd: 0.5, "
+                        "trial_wall_ms: 0}",
+                        "base.yaml"),
+      ParameterSpace({{"a", "mm", 0, 0.5, -10, 10}, {"b", "mm", 0, 0.5, -10, 10}}), dir_);
+  const auto trials = base_task->make_worker()->evaluate(
+      Eigen::Vector2d(refined.at("a").as_double(), refined.at("b").as_double()), 20,
+      Seed(5).child("base").child("final"), nullptr);
+  EXPECT_EQ(part.at("score").as_double(), base_task->aggregate(trials));
+  EXPECT_EQ(part.at("trials").as_int(), 20);
+  EXPECT_EQ(part.at("score_of_the_original").as_double(),
+            ConfigNode::load_file((dir_ / "out/layers/base/result.yaml").string())
+                .at("score")
+                .as_double());
+  const std::string part_trials = read(layer / "parts/base-trials.jsonl");
+  EXPECT_EQ(std::count(part_trials.begin(), part_trials.end(), '\n'), 20);
 
   const auto m = nlohmann::json::parse(read(dir_ / "out/manifest.json"));
   const auto& parts = m["layers"][1]["parts"];
