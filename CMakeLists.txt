@@ -13,6 +13,20 @@ endif()
 option(LAYLEARN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LAYLEARN_BUILD_TESTS "Build the test suite" ON)
 option(LAYLEARN_BUILD_BENCH "Build the benchmarks" ON)
+# The Python package (python/, docs/python.md). Off under the sanitizers: an extension built with
+# AddressSanitizer cannot be loaded into the uninstrumented python3 (ASan must come first in the
+# process), so the sanitize preset leaves it out.
+if(LAYLEARN_SANITIZE)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(LAYLEARN_BUILD_PYTHON "Build the laylearn Python package (pybind11, docs/python.md)"
+       ${python_default})
+if(LAYLEARN_BUILD_PYTHON)
+  # The Python extension module links the rooms' static libraries into a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -44,6 +58,11 @@ include(cmake/install.cmake)  # the installable package (docs/library.md)
 
 if(LAYLEARN_BUILD_TESTS)
   enable_testing()
+endif()
+if(LAYLEARN_BUILD_PYTHON)
+  add_subdirectory(python)  # the Python package, above every room (docs/python.md)
+endif()
+if(LAYLEARN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

@@ -26,11 +26,19 @@ add_test(NAME Architecture.OnlyTheRobotRoomUsesMuJoCo
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The installable package (docs/library.md): install into a fresh prefix, build and run
-# examples/custom-layer against it, and check the installed program reads the prefix's data.
+# examples/custom-layer against it, and check the installed program reads the prefix's data;
+# with the Python package built, that it imports from the prefix and learns (docs/python.md).
+if(LAYLEARN_BUILD_PYTHON)
+  # The interpreter python/CMakeLists.txt builds the package for (it sets the default).
+  set(laylearn_python_for_install_test "${Python3_EXECUTABLE}")
+else()
+  set(laylearn_python_for_install_test "")
+endif()
 # Not under the sanitize preset (CMakePresets.json): the example would link ASan-built static
 # libraries without -fsanitize.
 add_test(NAME Install.PackageAndExample
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test "-DGENERATOR=${CMAKE_GENERATOR}"
-          -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DPYTHON_PACKAGE=${laylearn_python_for_install_test}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(Install.PackageAndExample PROPERTIES LABELS install TIMEOUT 600)

@@ -64,3 +64,18 @@ run("laylearn version" ${CMAKE_COMMAND} -E env LAYLEARN_DATA_DIR=${SOURCE_DIR} $
 if(NOT out MATCHES "data: ${SOURCE_DIR}\n")
   message(FATAL_ERROR "LAYLEARN_DATA_DIR=${SOURCE_DIR} did not override:\n${out}")
 endif()
+
+# The Python package (docs/python.md), when the build has it: importable from the prefix alone,
+# finding the prefix's data and program, and learning a layer of a shipped config.
+if(PYTHON_PACKAGE)
+  file(GLOB package ${prefix}/lib/python3/dist-packages/laylearn/_laylearn*.so)
+  if(NOT package)
+    message(FATAL_ERROR "the Python package is not installed under ${prefix}/lib/python3/dist-packages/laylearn")
+  endif()
+  run("python3 -c 'import laylearn'" ${CMAKE_COMMAND} -E env --unset=LAYLEARN_DATA_DIR
+      PYTHONPATH=${prefix}/lib/python3/dist-packages ${PYTHON_PACKAGE} -c
+      "import laylearn; print('data:', laylearn.data_dir()); print('program:', laylearn.program()); r = laylearn.learn(laylearn.data_dir() + '/configs/quadratic.yaml', 'py-run'); print('score:', r.score)")
+  if(NOT out MATCHES "data: ${prefix}/share/laylearn\nprogram: ${prefix}/bin/laylearn\nscore: -[0-9]")
+    message(FATAL_ERROR "the installed Python package does not use ${prefix}:\n${out}")
+  endif()
+endif()

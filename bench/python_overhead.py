@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""The Python binding's overhead on ask+tell (issue 21, "Measures"; docs/python.md).
+
+One iteration of the policy gradient with Kohl & Stone's gait setting (t = 15 policies of 12
+parameters), asked and told from Python through laylearn.make_learner, against the same calls
+in C++ (bench/learn_bench.cpp's BM_PolicyGradientAskTell_t15_12dims: the same space, settings,
+seed and score). The two are measured in turns, `--rounds` times, so both see the same machine.
+
+    PYTHONPATH=build/release/python python3 bench/python_overhead.py --build build/release
+"""
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def python_ask_tell_us(laylearn, iterations, repetitions):
+    """Median microseconds per ask+tell over `repetitions` runs of `iterations` iterations."""
+    space = laylearn.ParameterSpace(
+        [{"name": f"p{i}", "unit": "cm", "initial": 5, "increment": 0.35, "lower": -20,
+          "upper": 20} for i in range(12)])
+    pg = laylearn.make_learner("policy_gradient", space,
+                               {"policies_per_iteration": 15, "include_base": False}, seed=1)
+    times = []
+    for _ in range(repetitions):
+        t0 = time.perf_counter()
+        for _ in range(iterations):
+            batch = pg.ask()
+            pg.tell([-float(p @ p) for p in batch])
+            pg.recommend()
+        times.append((time.perf_counter() - t0) / iterations * 1e6)
+    return statistics.median(times)
+
+
+def cpp_ask_tell_us(bench):
+    """The median of learn_bench's 10 repetitions, in microseconds."""
+    out = subprocess.run([str(bench), "--benchmark_filter=BM_PolicyGradientAskTell_t15_12dims",
+                          "--benchmark_format=json"], capture_output=True, text=True, check=True)
+    for b in json.loads(out.stdout)["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            assert b["time_unit"] == "us"
+            return b["real_time"]
+    raise RuntimeError("learn_bench gave no median")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--build", default="build/release", help="the build folder")
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--iterations", type=int, default=2000, help="per Python repetition")
+    args = ap.parse_args()
+    build = Path(args.build)
+    sys.path.insert(0, str(build / "python"))
+    import laylearn
+
+    bench = build / "bench" / "learn_bench"
+    rows = []
+    for r in range(args.rounds):
+        c = cpp_ask_tell_us(bench)
+        p = python_ask_tell_us(laylearn, args.iterations, 10)
+        rows.append((c, p))
+        print(f"round {r + 1}: C++ {c:.2f} us, Python {p:.2f} us, ratio {p / c:.2f}", flush=True)
+    c = statistics.median(x for x, _ in rows)
+    p = statistics.median(y for _, y in rows)
+    print(f"median of {args.rounds} rounds: C++ {c:.2f} us, Python {p:.2f} us per ask+tell "
+          f"(15 policies of 12 parameters); Python/C++ {p / c:.2f}, overhead {p - c:.2f} us")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,24 @@
+"""The examples docs/python.md quotes run and do what it says they do."""
+import subprocess
+import sys
+
+import pytest
+
+
+@pytest.mark.parametrize("name", ["own_function", "custom_layer", "bandit_env"])
+def test_example_runs(source, tmp_path, name):
+    args = [sys.executable, str(source / "examples" / "python" / f"{name}.py")]
+    if name == "custom_layer":
+        args.append(str(tmp_path))
+    p = subprocess.run(args, capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    assert p.returncode == 0, p.stderr
+    out = p.stdout
+    if name == "own_function":
+        assert out.startswith("cmaes: {'x': ") and "policy_gradient: {'x': " in out
+    elif name == "custom_layer":
+        learned = next(line for line in out.splitlines() if line.startswith("learned "))
+        score = float(learned.split(": score ")[1].split()[0])
+        assert score > -0.5, out  # within half a metre on average
+        assert (tmp_path / "run" / "report.md").is_file()
+    else:
+        assert "best of 200 episodes" in out and "noisy_quadratic" in out

@@ -1,0 +1,163 @@
+"""A Python callable as a task, learned through the C++ bookkeeping: logs, robots, checkpoints,
+resume, reports; and the GIL released around C++ work."""
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import laylearn
+
+CALLS = {"threads": set()}
+
+
+def throw(policy, trials, seed):
+    """A ball thrown at 8 m with release noise: value = minus the miss in metres."""
+    CALLS["threads"].add(threading.get_ident())
+    out = []
+    for k in range(trials):
+        rng = np.random.default_rng(laylearn.Seed(seed).child(k).value)
+        distance = policy["speed"] ** 2 * np.sin(2 * np.radians(policy["angle"])) / 9.81
+        miss = abs(distance + rng.normal(0, 0.2) - 8.0)
+        out.append((-miss, 1.5, {"distance": distance}))
+    return out
+
+
+def noisy(policy, trials, seed, settings):
+    rng = np.random.default_rng(seed)
+    return [{"value": -(policy["speed"] - settings["target"]) ** 2 + rng.normal(0, settings["sd"]),
+             "robot_seconds": 0.5} for _ in range(trials)]
+
+
+laylearn.register_task("py_throw", throw, score_unit="minus metres")
+laylearn.register_task("py_noisy", noisy, settings={"target": 5.0, "sd": 0.1})
+laylearn.register_task("py_broken", lambda policy, trials, seed: [(1.0,)] * trials)
+laylearn.register_task("py_raises", lambda policy, trials, seed: 1 / 0)
+
+CONFIG = """\
+layer: throw
+seed: 4
+robots: {robots}
+task: {task}
+space:
+  - {{name: speed, unit: m/s, initial: 7, increment: 0.3, lower: 3, upper: 15}}
+  - {{name: angle, unit: deg, initial: 30, increment: 2, lower: 5, upper: 80}}
+learner: {{name: policy_gradient, policies_per_iteration: 8, step_size: 1}}
+trials_per_policy: 3
+budget: {{iterations: 12}}
+final_trials: 10
+"""
+
+
+def config(tmp_path, robots=1, task="{name: py_throw}", name="learn.yaml", backend=""):
+    f = tmp_path / name
+    f.write_text(CONFIG.format(robots=robots, task=task) + backend)
+    return f
+
+
+def test_a_python_task_is_learned_like_a_cpp_task(tmp_path):
+    assert "py_throw" in laylearn.task_names() and "py_throw" in laylearn.python_task_names()
+    CALLS["threads"].clear()
+    one = laylearn.learn(config(tmp_path, 1), tmp_path / "one")
+    assert len(CALLS["threads"]) == 1
+    CALLS["threads"].clear()
+    three = laylearn.learn(config(tmp_path, 3, name="three.yaml"), tmp_path / "three")
+    # Three robots are three C++ threads, each calling into Python under the GIL.
+    assert len(CALLS["threads"]) == 3
+    assert one.score_unit == "minus metres" and one.score > -1.0
+    assert one.score == three.score
+    assert (tmp_path / "one" / "iterations.jsonl").read_bytes() == \
+        (tmp_path / "three" / "iterations.jsonl").read_bytes()
+    first = one.run.iterations()[0]["policies"][0]["trials"][0]
+    assert first["robot_seconds"] == 1.5 and "distance" in first["detail"]
+    assert one.robot_seconds == pytest.approx(1.5 * one.trials)
+    r = laylearn.report(tmp_path / "one")
+    assert r["markdown"].is_file() and "throw" in r["markdown"].read_text()
+
+
+def test_an_interrupted_python_run_resumes_to_the_same_bytes(tmp_path):
+    whole = laylearn.learn(config(tmp_path), tmp_path / "whole")
+
+    def stop_after_five(progress):
+        if progress["iteration"] == 5:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        laylearn.learn(config(tmp_path), tmp_path / "cut", on_iteration=stop_after_five)
+    assert laylearn.Run(tmp_path / "cut").checkpoint()["iterations"] == 5
+    assert not laylearn.Run(tmp_path / "cut").finished
+    resumed = laylearn.learn(config(tmp_path), tmp_path / "cut", resume=True)
+    assert resumed.score == whole.score
+    for f in ("iterations.jsonl", "result.yaml"):
+        assert (tmp_path / "cut" / f).read_bytes() == (tmp_path / "whole" / f).read_bytes()
+
+
+def test_settings_reach_the_callable_and_are_checked(tmp_path):
+    r = laylearn.learn(config(tmp_path, task="{name: py_noisy, target: 9}"), tmp_path / "s")
+    assert r.policy["speed"] == pytest.approx(9, abs=1)
+    with pytest.raises(laylearn.InputError, match=r"task\.sd.*number"):
+        laylearn.learn(config(tmp_path, task="{name: py_noisy, sd: fast}"), tmp_path / "b1")
+    with pytest.raises(laylearn.InputError, match=r"task\.other"):
+        laylearn.learn(config(tmp_path, task="{name: py_noisy, other: 1}"), tmp_path / "b2")
+
+
+def test_a_broken_python_task_stops_the_run_with_its_message(tmp_path):
+    with pytest.raises(RuntimeError, match=r"py_broken.*trial 0.*1 items"):
+        laylearn.learn(config(tmp_path, task="{name: py_broken}"), tmp_path / "b")
+    with pytest.raises(RuntimeError, match=r"py_raises.*ZeroDivisionError"):
+        laylearn.learn(config(tmp_path, task="{name: py_raises}"), tmp_path / "c")
+
+
+def test_python_tasks_need_the_threads_backend(tmp_path):
+    with pytest.raises(laylearn.InputError, match=r"threads backend.*py_throw.*command"):
+        laylearn.learn(config(tmp_path, backend="backend: command\n"), tmp_path / "x")
+    assert not (tmp_path / "x").exists()
+    with pytest.raises(ValueError, match="exists"):
+        laylearn.register_task("py_throw", throw)
+    with pytest.raises(ValueError, match="exists"):
+        laylearn.register_task("noisy_quadratic", throw)
+
+
+def test_a_python_task_through_make_task():
+    space = laylearn.ParameterSpace([
+        {"name": "speed", "initial": 9, "increment": 0.3, "lower": 3, "upper": 15},
+        {"name": "angle", "initial": 45, "increment": 2, "lower": 5, "upper": 80}])
+    task = laylearn.make_task({"name": "py_throw"}, space)
+    a = task.evaluate(space.initial, 4, 11)
+    assert a == task.evaluate(space.initial, 4, laylearn.Seed(11))
+    assert len(a) == 4 and a[0].detail["distance"] == pytest.approx(81 / 9.81)
+    assert task.score(a) == pytest.approx(np.mean([t.value for t in a]))
+
+
+def test_the_gil_is_released_while_cpp_trials_run(tmp_path):
+    # 40 trials sleeping 25 ms each on one robot: a second of C++ work during which a Python
+    # thread runs only if learn() let go of the GIL.
+    f = tmp_path / "slow.yaml"
+    f.write_text("""\
+task: {name: noisy_quadratic, optimum: {x: 1}, trial_wall_ms: 25}
+space: [{name: x, initial: 0, increment: 0.5, lower: -5, upper: 5}]
+learner: {name: policy_gradient, policies_per_iteration: 4}
+trials_per_policy: 2
+budget: {iterations: 4}
+final_trials: 8
+""")
+    ticks = []
+    done = threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.005)
+
+    t = threading.Thread(target=tick)
+    t.start()
+    start = time.monotonic()
+    try:
+        laylearn.learn(f, tmp_path / "slow")
+    finally:
+        end = time.monotonic()
+        done.set()
+        t.join()
+    during = [x for x in ticks if start < x < end]
+    assert end - start > 0.9
+    assert len(during) > 50, f"{len(during)} ticks in {end - start:.2f} s"
