@@ -72,9 +72,15 @@ if(PYTHON_PACKAGE)
   if(NOT package)
     message(FATAL_ERROR "the Python package is not installed under ${prefix}/lib/python3/dist-packages/laylearn")
   endif()
-  run("python3 -c 'import laylearn'" ${CMAKE_COMMAND} -E env --unset=LAYLEARN_DATA_DIR
-      PYTHONPATH=${prefix}/lib/python3/dist-packages ${PYTHON_PACKAGE} -c
-      "import laylearn; print('data:', laylearn.data_dir()); print('program:', laylearn.program()); r = laylearn.learn(laylearn.data_dir() + '/configs/quadratic.yaml', 'py-run'); print('score:', r.score)")
+  file(WRITE ${WORK_DIR}/use_package.py [=[
+import laylearn
+print("data:", laylearn.data_dir())
+print("program:", laylearn.program())
+r = laylearn.learn(laylearn.data_dir() / "configs" / "quadratic.yaml", "py-run")
+print("score:", r.score)
+]=])
+  run("python3 use_package.py" ${CMAKE_COMMAND} -E env --unset=LAYLEARN_DATA_DIR
+      PYTHONPATH=${prefix}/lib/python3/dist-packages ${PYTHON_PACKAGE} ${WORK_DIR}/use_package.py)
   if(NOT out MATCHES "data: ${prefix}/share/laylearn\nprogram: ${prefix}/bin/laylearn\nscore: -[0-9]")
     message(FATAL_ERROR "the installed Python package does not use ${prefix}:\n${out}")
   endif()
