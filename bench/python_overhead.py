@@ -37,6 +37,18 @@ def python_ask_tell_us(laylearn, iterations, repetitions):
     return statistics.median(times)
 
 
+def python_scores_us(laylearn, iterations, repetitions):
+    """The part of the Python loop that is not the binding: the 15 scores computed in numpy."""
+    batch = [np.full(12, 5.0) for _ in range(15)]
+    times = []
+    for _ in range(repetitions):
+        t0 = time.perf_counter()
+        for _ in range(iterations):
+            [-float(p @ p) for p in batch]
+        times.append((time.perf_counter() - t0) / iterations * 1e6)
+    return statistics.median(times)
+
+
 def cpp_ask_tell_us(bench):
     """The median of learn_bench's 10 repetitions, in microseconds."""
     out = subprocess.run([str(bench), "--benchmark_filter=BM_PolicyGradientAskTell_t15_12dims",
@@ -63,12 +75,16 @@ def main():
     for r in range(args.rounds):
         c = cpp_ask_tell_us(bench)
         p = python_ask_tell_us(laylearn, args.iterations, 10)
-        rows.append((c, p))
-        print(f"round {r + 1}: C++ {c:.2f} us, Python {p:.2f} us, ratio {p / c:.2f}", flush=True)
-    c = statistics.median(x for x, _ in rows)
-    p = statistics.median(y for _, y in rows)
+        sc = python_scores_us(laylearn, args.iterations, 10)
+        rows.append((c, p, sc))
+        print(f"round {r + 1}: C++ {c:.2f} us, Python {p:.2f} us (its scores {sc:.2f} us), "
+              f"ratio {p / c:.2f}", flush=True)
+    c = statistics.median(x[0] for x in rows)
+    p = statistics.median(x[1] for x in rows)
+    sc = statistics.median(x[2] for x in rows)
     print(f"median of {args.rounds} rounds: C++ {c:.2f} us, Python {p:.2f} us per ask+tell "
-          f"(15 policies of 12 parameters); Python/C++ {p / c:.2f}, overhead {p - c:.2f} us")
+          f"(15 policies of 12 parameters); Python/C++ {p / c:.2f}, overhead {p - c:.2f} us, "
+          f"of which the scores in numpy {sc:.2f} us and the binding {p - c - sc:.2f} us")
 
 
 if __name__ == "__main__":

@@ -161,3 +161,36 @@ final_trials: 8
     during = [x for x in ticks if start < x < end]
     assert end - start > 0.9
     assert len(during) > 50, f"{len(during)} ticks in {end - start:.2f} s"
+
+
+def test_ctrl_c_stops_a_run_after_its_checkpoint_and_it_resumes(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    f = tmp_path / "slow.yaml"
+    f.write_text("""\
+task: {name: noisy_quadratic, optimum: {x: 1}, trial_wall_ms: 10}
+space: [{name: x, initial: 0, increment: 0.5, lower: -5, upper: 5}]
+learner: {name: policy_gradient, policies_per_iteration: 4}
+trials_per_policy: 2
+budget: {iterations: 12}
+final_trials: 4
+""")
+    script = ("import sys, laylearn\n"
+              "try:\n"
+              "    laylearn.learn(sys.argv[1], sys.argv[2], on_iteration=lambda p: print(p['iteration'], flush=True))\n"
+              "except KeyboardInterrupt:\n"
+              "    print('interrupted', flush=True)\n")
+    p = subprocess.Popen([sys.executable, "-c", script, str(f), str(tmp_path / "run")],
+                         stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "1"  # the first iteration is done
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert p.returncode == 0 and out.splitlines()[-1] == "interrupted", out
+    run = laylearn.Run(tmp_path / "run")
+    done = run.checkpoint()["iterations"]
+    assert 1 <= done < 12 and len(run.iterations()) == done and not run.finished
+    laylearn.learn(f, tmp_path / "whole")
+    laylearn.learn(f, tmp_path / "run", resume=True)
+    assert (tmp_path / "run" / "iterations.jsonl").read_bytes() == \
+        (tmp_path / "whole" / "iterations.jsonl").read_bytes()
