@@ -36,18 +36,20 @@ pybind11_add_module(laylearn_python MODULE
   src/core.cpp
   src/learn.cpp
   src/tasks.cpp
-  src/runs.cpp)
+  src/runs.cpp
+  src/robot.cpp)
 set_target_properties(laylearn_python PROPERTIES
   OUTPUT_NAME _laylearn
   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(laylearn_python PRIVATE
-  laylearn_core laylearn_learn laylearn_eval laylearn_tasks laylearn_layered laylearn_report
+  laylearn_core laylearn_learn laylearn_eval laylearn_robot laylearn_tasks laylearn_layered
+  laylearn_report
   laylearn_warnings)
 # pybind11's headers are system headers here: -Werror stays for the module's own code.
 target_compile_options(laylearn_python PRIVATE -Wno-shadow)
 
 # The pure-Python modules, copied beside the extension whenever they change.
-set(python_sources __init__.py runs.py envs.py)
+set(python_sources __init__.py runs.py envs.py robot.py)
 set(copied)
 foreach(f IN LISTS python_sources)
   add_custom_command(OUTPUT ${package_dir}/${f}

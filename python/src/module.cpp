@@ -9,4 +9,5 @@ PYBIND11_MODULE(_laylearn, m) {
   laylearn::python::bind_learn(m);
   laylearn::python::bind_tasks(m);
   laylearn::python::bind_runs(m);
+  laylearn::python::bind_robot(m);
 }

@@ -1,0 +1,273 @@
+// The simulated ERS-7 from Python (src/robot/): the scene, 8 ms frames with joint targets, the
+// joints, the torso, the ball, the camera's ball percept and the walk engine.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "core/rng.hpp"
+#include "robot/gait_file.hpp"
+#include "robot/gait_params.hpp"
+#include "robot/joints.hpp"
+#include "robot/model.hpp"
+#include "robot/perception.hpp"
+#include "robot/perception_config.hpp"
+#include "robot/robot.hpp"
+#include "robot/walk_engine.hpp"
+
+namespace laylearn::python {
+namespace {
+
+using Array = py::array_t<double>;
+
+JointId joint(std::size_t i) { return static_cast<JointId>(static_cast<int>(i)); }
+
+JointAngles angles_arg(const py::handle& v, const char* what) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
+  if (!a || a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(kNumJoints)) {
+    throw py::value_error(std::string(what) + ": 16 joint angles in degrees, in the order of "
+                          "laylearn.robot.JOINTS");
+  }
+  JointAngles j;
+  for (std::size_t i = 0; i < kNumJoints; ++i) {
+    j.deg[i] = a.at(static_cast<py::ssize_t>(i));
+    if (!std::isfinite(j.deg[i])) throw py::value_error(std::string(what) + ": a non-finite angle");
+  }
+  return j;
+}
+
+Array angles_array(const JointAngles& j) {
+  Array out(static_cast<py::ssize_t>(kNumJoints));
+  for (std::size_t i = 0; i < kNumJoints; ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = j.deg[i];
+  return out;
+}
+
+std::string scene_path(const std::string& scene) {
+  if (scene == "field") return default_scene_path();
+  if (scene == "flat") return flat_scene_path();
+  return scene;
+}
+
+// A robot in its scene, owning the model it was loaded from.
+class PyRobot {
+ public:
+  explicit PyRobot(const std::string& scene)
+      : robot_(std::make_unique<Robot>(RobotModel::load(scene_path(scene)))) {}
+  Robot& robot() { return *robot_; }
+  const Robot& robot() const { return *robot_; }
+
+ private:
+  std::unique_ptr<Robot> robot_;
+};
+
+// The camera's ball detector on one robot, with its own noise stream.
+class PyCamera {
+ public:
+  PyCamera(py::object robot, const PerceptionConfig& config, std::uint64_t seed)
+      : owner_(std::move(robot)), rng_(std::make_unique<Rng>(Seed(seed))) {
+    Robot& r = owner_.cast<PyRobot&>().robot();
+    if (!r.robot_model().has_ball()) throw py::value_error("the camera needs a scene with a ball");
+    perception_ = std::make_unique<BallPerception>(r, config.camera, config.ball, *rng_);
+  }
+  py::dict observe() {
+    const BallPercept p = perception_->observe(owner_.cast<PyRobot&>().robot());
+    py::dict d;
+    d["time_s"] = p.time_s;
+    d["seen"] = p.seen;
+    d["valid"] = p.valid;
+    d["frames_since_seen"] = p.frames_since_seen;
+    d["angle_deg"] = p.ball.angle_deg;
+    d["distance_mm"] = p.ball.distance_mm;
+    d["image_azimuth_deg"] = p.image_azimuth_deg;
+    d["image_elevation_deg"] = p.image_elevation_deg;
+    d["diameter_px"] = p.diameter_px;
+    d["at_image_edge"] = p.at_image_edge;
+    return d;
+  }
+  bool due() const { return perception_->due(owner_.cast<PyRobot&>().robot().time_s()); }
+  py::dict true_ball() const {
+    const BallPolar b = perception_->true_ball(owner_.cast<PyRobot&>().robot());
+    py::dict d;
+    d["angle_deg"] = b.angle_deg;
+    d["distance_mm"] = b.distance_mm;
+    return d;
+  }
+  std::string visibility() const {
+    switch (perception_->visibility(owner_.cast<PyRobot&>().robot())) {
+      case Visibility::visible: return "visible";
+      case Visibility::behind: return "behind";
+      case Visibility::outside_fov: return "outside_fov";
+      case Visibility::too_far: return "too_far";
+      case Visibility::occluded: return "occluded";
+      case Visibility::missed: return "missed";
+    }
+    return "?";
+  }
+  void reset() { perception_->reset(); }
+
+ private:
+  py::object owner_;  // keeps the robot alive
+  std::unique_ptr<Rng> rng_;
+  std::unique_ptr<BallPerception> perception_;
+};
+
+}  // namespace
+
+void bind_robot(py::module_& parent) {
+  py::module_ m = parent.def_submodule("robot", "The simulated ERS-7 (src/robot/, docs/robot-model.md)");
+  py::list names;
+  std::vector<double> lower, upper, speed;
+  for (std::size_t i = 0; i < kNumJoints; ++i) {
+    const JointInfo& info = joint_info(joint(i));
+    names.append(std::string(info.name));
+    lower.push_back(info.lower_deg);
+    upper.push_back(info.upper_deg);
+    speed.push_back(info.max_speed_deg_s);
+  }
+  const auto n = static_cast<py::ssize_t>(kNumJoints);
+  m.attr("JOINTS") = py::tuple(names);
+  m.attr("JOINT_LOWER_DEG") = py::array_t<double>(n, lower.data());
+  m.attr("JOINT_UPPER_DEG") = py::array_t<double>(n, upper.data());
+  m.attr("JOINT_MAX_SPEED_DEG_S") = py::array_t<double>(n, speed.data());
+  m.attr("FRAME_SECONDS") = RobotModel::kFrameSeconds;
+  m.def("default_stance", [] { return angles_array(default_stance()); },
+        "The level stance reset() uses by default (degrees, JOINTS order)");
+
+  py::class_<PyRobot>(m, "Robot", "One ERS-7 in its scene: 'field' (models/scene.xml: the 2004 "
+                                  "field and the ball), 'flat' (the robot alone) or an MJCF path")
+      .def(py::init<const std::string&>(), py::arg("scene") = "field")
+      .def(
+          "reset",
+          [](PyRobot& r, double x, double y, double heading, const py::object& stance,
+             const py::object& ball) {
+            const JointAngles s = stance.is_none() ? default_stance() : angles_arg(stance, "stance");
+            if (ball.is_none()) {
+              py::gil_scoped_release release;
+              r.robot().reset(x, y, heading, s);
+            } else {
+              const auto b = ball.cast<std::pair<double, double>>();
+              py::gil_scoped_release release;
+              r.robot().reset(x, y, heading, s, b.first, b.second);
+            }
+          },
+          py::arg("x_mm") = 0.0, py::arg("y_mm") = 0.0, py::arg("heading_deg") = 0.0,
+          py::arg("stance") = py::none(), py::arg("ball") = py::none(),
+          "Stands the robot at (x, y) facing heading with its joints at `stance`, the ball (if "
+          "given, (x, y) in mm) at rest, and lets it settle; time_s is 0 afterwards")
+      .def(
+          "step",
+          [](PyRobot& r, const py::object& targets, int frames) {
+            if (frames < 1) throw py::value_error("frames: a whole number >= 1");
+            if (!targets.is_none()) r.robot().set_targets_deg(angles_arg(targets, "targets"));
+            py::gil_scoped_release release;
+            for (int i = 0; i < frames; ++i) r.robot().step_frame();
+          },
+          py::arg("targets") = py::none(), py::arg("frames") = 1,
+          "Sets the 16 joint targets (degrees; None keeps the current ones) and runs `frames` "
+          "8 ms control frames (servos advance velocity-limited, then physics)")
+      .def_property_readonly("targets", [](const PyRobot& r) { return angles_array(r.robot().servos().targets()); },
+                             "The joint targets (clamped to the joint limits, as Sony's software does)")
+      .def_property_readonly("joint_angles", [](const PyRobot& r) { return angles_array(r.robot().joint_positions_deg()); },
+                             "The 16 joint positions (degrees, JOINTS order)")
+      .def_property_readonly("time_s", [](const PyRobot& r) { return r.robot().time_s(); })
+      .def_property_readonly("frames", [](const PyRobot& r) { return r.robot().frames(); })
+      .def_property_readonly("torso_pose", [](const PyRobot& r) {
+        const TorsoPose p = r.robot().torso_pose();
+        py::dict d;
+        d["x_mm"] = p.x_mm; d["y_mm"] = p.y_mm; d["z_mm"] = p.z_mm;
+        d["heading_deg"] = p.heading_deg; d["pitch_deg"] = p.pitch_deg; d["roll_deg"] = p.roll_deg;
+        d["tilt_deg"] = p.tilt_deg;
+        return d;
+      })
+      .def_property_readonly("torso_velocity", [](const PyRobot& r) {
+        const TorsoVelocity v = r.robot().torso_velocity();
+        py::dict d;
+        d["vx_mm_s"] = v.vx_mm_s; d["vy_mm_s"] = v.vy_mm_s; d["vz_mm_s"] = v.vz_mm_s;
+        d["forward_mm_s"] = v.forward_mm_s; d["left_mm_s"] = v.left_mm_s;
+        d["yaw_rate_deg_s"] = v.yaw_rate_deg_s;
+        return d;
+      })
+      .def_property_readonly("has_ball", [](const PyRobot& r) { return r.robot().robot_model().has_ball(); })
+      .def_property_readonly("ball", [](const PyRobot& r) {
+        const Robot::BallState b = r.robot().ball();
+        py::dict d;
+        d["x_mm"] = b.x_mm; d["y_mm"] = b.y_mm; d["z_mm"] = b.z_mm;
+        d["vx_mm_s"] = b.vx_mm_s; d["vy_mm_s"] = b.vy_mm_s;
+        return d;
+      })
+      .def("place_ball", [](PyRobot& r, double x, double y) { r.robot().place_ball(x, y); },
+           py::arg("x_mm"), py::arg("y_mm"))
+      .def_property_readonly("fallen", [](const PyRobot& r) { return r.robot().fallen(); })
+      .def_property_readonly("chin_contact", [](const PyRobot& r) { return r.robot().chin_contact(); })
+      .def_property_readonly("paw_contacts", [](const PyRobot& r) {
+        const auto c = r.robot().paw_contacts();
+        return py::make_tuple(c[0], c[1], c[2], c[3]);
+      })
+      .def_property_readonly("accelerometer_m_s2", [](const PyRobot& r) {
+        const auto a = r.robot().accelerometer_m_s2();
+        return py::make_tuple(a[0], a[1], a[2]);
+      })
+      .def_property_readonly("warnings", [](const PyRobot& r) { return r.robot().warnings(); })
+      .def_property_readonly("scene", [](const PyRobot& r) { return r.robot().robot_model().path(); })
+      .def(
+          "camera",
+          [](py::object self, std::uint64_t seed, const py::object& perception) {
+            const PerceptionConfig c = perception.is_none()
+                                           ? PerceptionConfig{}
+                                           : load_perception_config(py::str(perception).cast<std::string>());
+            return PyCamera(std::move(self), c, seed);
+          },
+          py::arg("seed") = 0, py::arg("perception") = py::none(),
+          "The camera's ball detector on this robot (its noise drawn from `seed`), with the "
+          "settings of a perception file (configs/perception.yaml) or the defaults");
+
+  py::class_<PyCamera>(m, "Camera", "The ball detector of a robot's camera (robot/perception.hpp)")
+      .def("observe", &PyCamera::observe,
+           "The percept of the current frame: seen, valid, angle_deg, distance_mm, image "
+           "position, diameter_px, ...")
+      .def_property_readonly("due", &PyCamera::due, "A camera frame is due at the robot's time")
+      .def("true_ball", &PyCamera::true_ball, "The ball's true angle and distance")
+      .def("visibility", &PyCamera::visibility,
+           "visible, behind, outside_fov, too_far, occluded or missed")
+      .def("reset", &PyCamera::reset, "Forgets the ball and restarts the frame clock");
+
+  py::class_<WalkEngine>(m, "Walk", "Kohl & Stone's trot (robot/walk_engine.hpp) on a gait")
+      .def(py::init([](const py::object& gait) {
+             if (gait.is_none()) return WalkEngine(read_gait_file(initial_gait_path()));
+             if (py::isinstance<py::dict>(gait))
+               return WalkEngine(gait_from_config(config_node(gait, "Walk gait", "policy")));
+             return WalkEngine(read_gait_file(py::str(gait).cast<std::string>()));
+           }),
+           py::arg("gait") = py::none(),
+           "On a gait file (configs/gait-learned.yaml), a gait {parameter: value}, or the "
+           "hand-tuned initial gait (None)")
+      .def(
+          "command",
+          [](WalkEngine& w, double forward, double turn, double sideways) {
+            w.command(WalkCommand{forward, turn, sideways});
+          },
+          py::arg("forward") = 1.0, py::arg("turn") = 0.0, py::arg("sideways") = 0.0,
+          "The command the walk moves toward (fractions of full speed)")
+      .def("stop", &WalkEngine::stop)
+      .def_property_readonly("stopped", &WalkEngine::stopped)
+      .def(
+          "step",
+          [](WalkEngine& w, PyRobot& r, int frames) {
+            if (frames < 1) throw py::value_error("frames: a whole number >= 1");
+            py::gil_scoped_release release;
+            for (int i = 0; i < frames; ++i) {
+              w.step(r.robot());
+              r.robot().step_frame();
+            }
+          },
+          py::arg("robot"), py::arg("frames") = 1,
+          "Runs `frames` frames of walking: each sets the robot's leg targets, then steps it")
+      .def("stance", [](const WalkEngine& w) { return angles_array(w.stance(default_stance())); },
+           "The walk's own stance (legs on the locus centres), the head as default_stance's")
+      .def_property_readonly("nominal_speed_mm_s", &WalkEngine::nominal_speed_mm_s);
+}
+
+}  // namespace laylearn::python

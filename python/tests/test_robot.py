@@ -1,0 +1,75 @@
+"""laylearn.robot: the simulated ERS-7 stepped from Python."""
+import numpy as np
+import pytest
+
+import laylearn
+from laylearn import robot as R
+
+
+def test_joints_and_limits():
+    assert len(R.JOINTS) == 16 and R.JOINTS[0] == "LF_rotator" and R.JOINTS[-1] == "mouth"
+    assert np.all(R.JOINT_LOWER_DEG < R.JOINT_UPPER_DEG) and R.FRAME_SECONDS == 0.008
+    assert R.default_stance().shape == (16,)
+
+
+def test_reset_step_and_read():
+    r = R.Robot()
+    assert r.has_ball and r.scene.endswith("scene.xml")
+    r.reset(x_mm=-1000, y_mm=200, heading_deg=90, ball=(-600, 0))
+    pose = r.torso_pose
+    assert pose["x_mm"] == pytest.approx(-1000, abs=5) and pose["y_mm"] == pytest.approx(200, abs=5)
+    assert pose["heading_deg"] == pytest.approx(90, abs=1) and 100 < pose["z_mm"] < 150
+    assert r.time_s == 0 and not r.fallen and r.ball["x_mm"] == pytest.approx(-600)
+    np.testing.assert_allclose(r.joint_angles, R.default_stance(), atol=3)
+    # A knee target 30 degrees further: the servo reaches it within half a second.
+    knee = R.JOINTS.index("LF_knee")
+    targets = R.default_stance()
+    targets[knee] += 30
+    r.step(targets, frames=60)
+    assert r.frames == 60 and r.time_s == pytest.approx(0.48)
+    assert r.joint_angles[knee] == pytest.approx(targets[knee], abs=3)
+    # Targets beyond a joint's limit are clamped to it.
+    targets[knee] = 1000
+    r.step(targets)
+    assert r.targets[knee] == R.JOINT_UPPER_DEG[knee]
+    with pytest.raises(ValueError, match="16 joint angles"):
+        r.step(np.zeros(15))
+
+
+def test_the_same_frames_give_the_same_robot():
+    def run():
+        r = R.Robot("flat")
+        r.reset()
+        t = R.default_stance()
+        for k in range(40):
+            t[R.JOINTS.index("RF_elevator")] = 20 * np.sin(k / 5)
+            r.step(t, frames=2)
+        return r.joint_angles, r.torso_pose
+    a, b = run(), run()
+    np.testing.assert_array_equal(a[0], b[0])
+    assert a[1] == b[1]
+
+
+def test_the_walk_engine_walks_and_the_camera_sees_the_ball():
+    r = R.Robot("flat")
+    assert not r.has_ball
+    r.reset()
+    w = R.Walk()  # the hand-tuned initial gait
+    w.command(forward=1)
+    w.step(r, frames=250)  # 2 s
+    assert r.torso_pose["x_mm"] > 200 and not r.fallen
+    assert r.torso_velocity["forward_mm_s"] > 0
+    with pytest.raises(ValueError, match="ball"):
+        r.camera()
+    field = R.Robot()
+    stance = R.default_stance()
+    stance[R.JOINTS.index("neck_tilt")] = -20
+    field.reset(x_mm=-1000, ball=(-600, 0), stance=stance)
+    cam = field.camera(seed=1)
+    field.step(frames=5)
+    assert cam.visibility() == "visible"
+    p = cam.observe()
+    assert p["seen"] and p["distance_mm"] == pytest.approx(cam.true_ball()["distance_mm"], rel=0.2)
+    assert abs(p["angle_deg"]) < 5
+    learned = R.Walk(laylearn.data_dir() / "configs" / "gait-learned.yaml")
+    assert learned.nominal_speed_mm_s > w.nominal_speed_mm_s
