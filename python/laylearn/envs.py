@@ -65,7 +65,18 @@ class _OwnBox:
     def sample(self, mask=None) -> np.ndarray:
         if mask is not None:
             raise ValueError("Box.sample takes no mask")
-        return self.np_random.uniform(self.low, self.high, self.shape).astype(self.dtype)
+        # As Gymnasium's Box: uniform where bounded, normal where unbounded both ways, shifted
+        # exponential where bounded on one side.
+        g = self.np_random
+        lo_ok, hi_ok = np.isfinite(self.low), np.isfinite(self.high)
+        out = np.empty(self.shape)
+        both, neither = lo_ok & hi_ok, ~lo_ok & ~hi_ok
+        out[both] = g.uniform(self.low[both], self.high[both])
+        out[neither] = g.normal(size=int(neither.sum()))
+        low_only, high_only = lo_ok & ~hi_ok, ~lo_ok & hi_ok
+        out[low_only] = self.low[low_only] + g.exponential(size=int(low_only.sum()))
+        out[high_only] = self.high[high_only] - g.exponential(size=int(high_only.sum()))
+        return out.astype(self.dtype)
 
     def contains(self, x) -> bool:
         if not isinstance(x, np.ndarray):
@@ -241,3 +252,124 @@ if _gym is not None:  # pragma: no cover - depends on the machine
         if _id not in _gym.registry:
             _gym.register(id=_id, entry_point=f"{__name__}:{_cls.__name__}",
                           max_episode_steps=1)
+
+
+class Ers7JointsEnv(Env):
+    """Ers7Joints-v0: the ERS-7 on the field, driven joint by joint.
+
+    action       the 16 joint targets in degrees (laylearn.robot.JOINTS order), a Box with the
+                 joints' limits; targets outside them are clamped by the servos, as Sony's are
+    step         ``frame_skip`` 8 ms servo frames (default 1) holding the action
+    observation  25 float64: the 16 joint angles (deg); the torso's roll, pitch, heading (deg);
+                 its forward and leftward speed (mm/s) and yaw rate (deg/s); the camera's ball
+                 percept: seen (1/0), angle (deg, + left) and distance (mm), zeros when not seen
+    reward       the metres walked along the torso's heading in the step (forward speed times the
+                 step's time), plus 1 when the ball is captured
+    captured     the ball held under the chin as the capture sensor reads it
+                 (robot/capture_motion.hpp): the neck-tilt target at or below -70 deg while the
+                 joint stalls above -70 deg, the ball's centre 40 to 160 mm in front of the torso
+                 origin and within 60 mm of its midline; the episode then terminates
+    terminated   captured, or the robot fell (no reward for that step beyond what it walked)
+    truncated    after ``max_frames`` frames (default 1250: 10 s)
+    reset        the robot at a random place and heading of the field's own half (x from -1500
+                 to -500 mm, y from -500 to 500, heading -30 to 30 deg) in the default stance,
+                 the ball 300 to 700 mm ahead within 20 deg of its heading, both drawn from the
+                 environment's generator (a seeded reset fixes the episode); the camera's noise
+                 is seeded from it too
+    """
+
+    metadata = {"render_modes": ["ansi"]}
+
+    def __init__(self, render_mode: Optional[str] = None, frame_skip: int = 1,
+                 max_frames: int = 1250):
+        from . import robot as _robot
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode: one of {self.metadata['render_modes']} or None, "
+                             f"not {render_mode!r}")
+        if frame_skip < 1 or max_frames < 1:
+            raise ValueError("frame_skip and max_frames: whole numbers >= 1")
+        self.render_mode = render_mode
+        self.frame_skip = int(frame_skip)
+        self.max_frames = int(max_frames)
+        self._R = _robot
+        self.robot = _robot.Robot("field")
+        self.action_space = Box(low=_robot.JOINT_LOWER_DEG, high=_robot.JOINT_UPPER_DEG,
+                                dtype=np.float64)
+        self.observation_space = Box(low=-np.inf, high=np.inf, shape=(25,), dtype=np.float64)
+        self._tilt = _robot.JOINTS.index("neck_tilt")
+        self._camera = None
+        self._percept = None
+
+    def _observation(self):
+        r = self.robot
+        pose, vel = r.torso_pose, r.torso_velocity
+        p = self._percept
+        seen = bool(p and p["seen"])
+        return np.concatenate([
+            r.joint_angles,
+            [pose["roll_deg"], pose["pitch_deg"], pose["heading_deg"],
+             vel["forward_mm_s"], vel["left_mm_s"], vel["yaw_rate_deg_s"],
+             1.0 if seen else 0.0, p["angle_deg"] if seen else 0.0,
+             p["distance_mm"] if seen else 0.0]]).astype(np.float64)
+
+    def _captured(self) -> bool:
+        r = self.robot
+        x, y, _ = r.ball_in_body_mm
+        return bool(r.targets[self._tilt] <= -70 and r.joint_angles[self._tilt] > -70
+                    and 40 <= x <= 160 and abs(y) <= 60)
+
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        super().reset(seed=seed)
+        if options:
+            raise ValueError(f"reset takes no options, not {options!r}")
+        g = self.np_random
+        x, y = g.uniform(-1500, -500), g.uniform(-500, 500)
+        heading = g.uniform(-30, 30)
+        d, a = g.uniform(300, 700), np.radians(heading + g.uniform(-20, 20))
+        self.robot.reset(x_mm=x, y_mm=y, heading_deg=heading,
+                         ball=(x + d * np.cos(a), y + d * np.sin(a)))
+        self._camera = self.robot.camera(seed=int(g.integers(0, 2**63)))
+        self._percept = self._camera.observe()
+        self._frames = 0
+        return self._observation(), {"ball": self.robot.ball, "torso": self.robot.torso_pose}
+
+    def step(self, action):
+        if self._camera is None:
+            raise RuntimeError("step() before reset()")
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (16,):
+            raise ValueError(f"an action of 16 joint targets, not shape {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError("an action with a non-finite value")
+        walked = 0.0
+        captured = fallen = False
+        self.robot.step(a)
+        for k in range(self.frame_skip):
+            if k:
+                self.robot.step()
+            walked += self.robot.torso_velocity["forward_mm_s"] * self._R.FRAME_SECONDS / 1000
+            if self._camera.due:
+                self._percept = self._camera.observe()
+            self._frames += 1
+            captured, fallen = self._captured(), self.robot.fallen
+            if captured or fallen or self._frames >= self.max_frames:
+                break
+        reward = float(walked + (1.0 if captured else 0.0))
+        terminated = bool(captured or fallen)
+        truncated = bool(not terminated and self._frames >= self.max_frames)
+        info = {"captured": captured, "fallen": fallen, "time_s": self.robot.time_s,
+                "frames": self._frames}
+        return self._observation(), reward, terminated, truncated, info
+
+    def render(self):
+        if self.render_mode != "ansi" or self._camera is None:
+            return None
+        p = self.robot.torso_pose
+        return (f"t={self.robot.time_s:.3f} s torso=({p['x_mm']:.0f}, {p['y_mm']:.0f}) mm "
+                f"heading={p['heading_deg']:.1f} deg ball={self.robot.ball_in_body_mm[:2]}\n")
+
+
+ENVIRONMENTS["laylearn/Ers7Joints-v0"] = Ers7JointsEnv
+if _gym is not None and "laylearn/Ers7Joints-v0" not in _gym.registry:  # pragma: no cover
+    _gym.register(id="laylearn/Ers7Joints-v0", entry_point=f"{__name__}:Ers7JointsEnv",
+                  max_episode_steps=None)

@@ -198,6 +198,10 @@ void bind_robot(py::module_& parent) {
         d["vx_mm_s"] = b.vx_mm_s; d["vy_mm_s"] = b.vy_mm_s;
         return d;
       })
+      .def_property_readonly("ball_in_body_mm", [](const PyRobot& r) {
+        const Vec3mm b = r.robot().ball_in_body_mm();
+        return py::make_tuple(b.x, b.y, b.z);
+      }, "The ball's centre in the body frame (mm: x forward, y left, z up)")
       .def("place_ball", [](PyRobot& r, double x, double y) { r.robot().place_ball(x, y); },
            py::arg("x_mm"), py::arg("y_mm"))
       .def_property_readonly("fallen", [](const PyRobot& r) { return r.robot().fallen(); })
@@ -251,6 +255,14 @@ void bind_robot(py::module_& parent) {
           },
           py::arg("forward") = 1.0, py::arg("turn") = 0.0, py::arg("sideways") = 0.0,
           "The command the walk moves toward (fractions of full speed)")
+      .def(
+          "next_targets",
+          [](WalkEngine& w, const py::handle& others) {
+            return angles_array(w.step(RobotModel::kFrameSeconds, angles_arg(others, "others")));
+          },
+          py::arg("others"),
+          "Advances the walk one 8 ms frame and returns the 16 joint targets: the legs from the "
+          "loci, the other joints copied from `others` (for an agent that sends them itself)")
       .def("stop", &WalkEngine::stop)
       .def_property_readonly("stopped", &WalkEngine::stopped)
       .def(
