@@ -60,6 +60,41 @@ def cpp_ask_tell_us(bench):
     raise RuntimeError("learn_bench gave no median")
 
 
+def python_frame_us(laylearn, frames, repetitions, with_env=False):
+    """Median microseconds per standing 8 ms frame: Robot.step() (the same frame as C++'s
+    BM_RobotStandingFrame, on its flat scene), or one Ers7Joints-v0 step holding the default
+    stance (on the field, with the ball and the camera's percept)."""
+    from laylearn import envs, robot
+    if with_env:
+        env = envs.Ers7JointsEnv(max_frames=10**9)
+        env.reset(seed=0)
+        env.robot.reset(0, 0, 0)
+        action = robot.default_stance()
+        step = lambda: env.step(action)  # noqa: E731
+    else:
+        r = robot.Robot("flat")  # the C++ benchmark's scene: the robot alone on a carpet plane
+        r.reset(0, 0, 0)
+        step = r.step
+    times = []
+    for _ in range(repetitions):
+        t0 = time.perf_counter()
+        for _ in range(frames):
+            step()
+        times.append((time.perf_counter() - t0) / frames * 1e6)
+    return statistics.median(times)
+
+
+def cpp_frame_us(bench):
+    """robot_bench's BM_RobotStandingFrame, in microseconds (its reported time is ns)."""
+    out = subprocess.run([str(bench), "--benchmark_filter=BM_RobotStandingFrame$",
+                          "--benchmark_format=json", "--benchmark_repetitions=5"],
+                         capture_output=True, text=True, check=True)
+    for b in json.loads(out.stdout)["benchmarks"]:
+        if b.get("aggregate_name") == "median":
+            return b["real_time"] / {"ns": 1000, "us": 1, "ms": 1e-3}[b["time_unit"]]
+    raise RuntimeError("robot_bench gave no median")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", default="build/release", help="the build folder")
@@ -82,9 +117,23 @@ def main():
     c = statistics.median(x[0] for x in rows)
     p = statistics.median(x[1] for x in rows)
     sc = statistics.median(x[2] for x in rows)
+    frames = []
+    for r in range(args.rounds):
+        fc = cpp_frame_us(build / "bench" / "robot_bench")
+        fp = python_frame_us(laylearn, 2000, 5)
+        fe = python_frame_us(laylearn, 2000, 5, with_env=True)
+        frames.append((fc, fp, fe))
+        print(f"round {r + 1}: a standing frame: C++ {fc:.1f} us, Robot.step {fp:.1f} us, "
+              f"Ers7Joints-v0 step {fe:.1f} us", flush=True)
+    fc = statistics.median(x[0] for x in frames)
+    fp = statistics.median(x[1] for x in frames)
+    fe = statistics.median(x[2] for x in frames)
     print(f"median of {args.rounds} rounds: C++ {c:.2f} us, Python {p:.2f} us per ask+tell "
           f"(15 policies of 12 parameters); Python/C++ {p / c:.2f}, overhead {p - c:.2f} us, "
           f"of which the scores in numpy {sc:.2f} us and the binding {p - c - sc:.2f} us")
+    print(f"median of {args.rounds} rounds: a standing 8 ms frame: C++ {fc:.1f} us, "
+          f"Robot.step {fp:.1f} us ({fp / fc:.2f}), Ers7Joints-v0 step {fe:.1f} us "
+          f"({fe / fc:.2f})")
 
 
 if __name__ == "__main__":
