@@ -5,7 +5,7 @@ import sys
 import pytest
 
 
-@pytest.mark.parametrize("name", ["own_function", "custom_layer", "bandit_env"])
+@pytest.mark.parametrize("name", ["own_function", "custom_layer", "bandit_env", "robot_walk"])
 def test_example_runs(source, tmp_path, name):
     args = [sys.executable, str(source / "examples" / "python" / f"{name}.py")]
     if name == "custom_layer":
@@ -20,5 +20,7 @@ def test_example_runs(source, tmp_path, name):
         score = float(learned.split(": score ")[1].split()[0])
         assert score > -0.5, out  # within half a metre on average
         assert (tmp_path / "run" / "report.md").is_file()
-    else:
+    elif name == "bandit_env":
         assert "best of 200 episodes" in out and "noisy_quadratic" in out
+    else:
+        assert out.startswith("visible {'time_s'") and "'seen': True" in out
