@@ -43,7 +43,7 @@ set_target_properties(laylearn_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(laylearn_python PRIVATE
   laylearn_core laylearn_learn laylearn_eval laylearn_robot laylearn_tasks laylearn_layered
-  laylearn_report
+  laylearn_report laylearn_reproduce
   laylearn_warnings)
 # pybind11's headers are system headers here: -Werror stays for the module's own code.
 target_compile_options(laylearn_python PRIVATE -Wno-shadow)

@@ -43,6 +43,7 @@ from .runs import (  # noqa: E402
     learn,
     program,
     report,
+    reproduce,
     run,
 )
 
@@ -50,5 +51,5 @@ __all__ = [
     "InputError", "Learner", "ParameterSpace", "RobotFailure", "Seed", "StopRequested", "Task",
     "TrialOutcome", "data_dir", "dumps", "learner_names", "make_learner", "make_task", "python_task_names",
     "read_jsonl", "read_yaml", "register_task", "task_names",
-    "LearnResult", "Run", "Stack", "StackResult", "learn", "program", "report", "run",
+    "LearnResult", "Run", "Stack", "StackResult", "learn", "program", "report", "reproduce", "run",
 ]

@@ -172,6 +172,20 @@ def run(experiment: PathLike, out: PathLike, *, seed: Optional[int] = None,
     return StackResult(stack=Stack(s["dir"]), layers=s["layers"], report=s["report"])
 
 
+def reproduce(out: PathLike, *, plan: Optional[PathLike] = None, quick: bool = False,
+              seed: Optional[int] = None, robots: Optional[int] = None, resume: bool = False,
+              backend: Optional[str] = None, robot_command: Optional[str] = None,
+              progress: Union[None, bool, Callable[[str], Any]] = None,
+              on_iteration: Optional[Callable[[dict], Any]] = None) -> dict:
+    """``laylearn reproduce --out OUT [--quick | --plan FILE] [--seed S] [--robots R]
+    [--resume] ...`` (docs/reproduce.md): the paper end to end. Returns {dir, report}; the
+    directory is a stack's (``Stack(out)``) with the reproduction's evaluations beside it."""
+    s = _laylearn._reproduce(os.fspath(out), None if plan is None else os.fspath(plan),
+                             bool(quick), _seed(seed), robots, bool(resume), backend,
+                             robot_command, progress, on_iteration, program())
+    return {"dir": Path(s["dir"]), "report": Path(s["report"])}
+
+
 def report(dir: PathLike, progress: Union[None, bool, Callable[[str], Any]] = None) -> dict:
     """``laylearn report DIR``: writes report.md, report.json and the plots of a run or stack."""
     return _laylearn._write_report(os.fspath(dir), progress)

@@ -19,6 +19,8 @@
 #include "layered/stack.hpp"
 #include "python_task.hpp"
 #include "report/report.hpp"
+#include "reproduce/plan.hpp"
+#include "reproduce/reproduction.hpp"
 
 namespace laylearn::python {
 namespace {
@@ -229,6 +231,53 @@ void bind_runs(py::module_& m) {
       },
       py::arg("experiment"), py::arg("out"), py::arg("seed"), py::arg("robots"), py::arg("resume"),
       py::arg("backend"), py::arg("robot_command"), py::arg("report"), py::arg("progress"),
+      py::arg("on_iteration"), py::arg("program"));
+
+  m.def(
+      "_reproduce",
+      [](const std::filesystem::path& out, const std::optional<std::filesystem::path>& plan,
+         bool quick, std::optional<std::uint64_t> seed, std::optional<int> robots, bool resume,
+         std::optional<std::string> backend, std::optional<std::string> robot_command,
+         const py::object& progress, const py::object& on_iteration, const std::string& program) {
+        if (plan && quick) throw py::value_error("plan= or quick=True, not both");
+        LineSink sink(progress);
+        std::ostream progress_stream(&sink);
+        PythonObserver observer(on_iteration);
+        ReproduceSummary s;
+        {
+          py::gil_scoped_release release;
+          ReproduceRequest r;
+          r.plan = plan ? *plan : (quick ? quick_plan_path() : full_plan_path());
+          r.out = out;
+          r.seed = seed;
+          r.robots = robots;
+          r.resume = resume;
+          r.backend = backend_override(backend, robot_command);
+          // The command backend's default robot, as for learn and run: this package's program.
+          if (!r.backend.robot_command) {
+            bool needs = r.backend.backend && *r.backend.backend == "command";
+            if (!r.backend.backend) {
+              for (const Layer& l : read_reproduce_plan(r.plan, seed, robots).experiment.layers) {
+                needs = needs || (l.config.backend.kind == BackendKind::command &&
+                                  l.config.backend.command.command.empty());
+              }
+            }
+            if (needs) {
+              BackendConfig b;
+              b.kind = BackendKind::command;
+              fill_robot_command(b, r.plan.string(), program);
+              r.backend.robot_command = b.command.command;
+            }
+          }
+          s = run_reproduction(r, progress_stream, &observer);
+        }
+        py::dict d;
+        d["dir"] = s.dir;
+        d["report"] = s.report;
+        return d;
+      },
+      py::arg("out"), py::arg("plan"), py::arg("quick"), py::arg("seed"), py::arg("robots"),
+      py::arg("resume"), py::arg("backend"), py::arg("robot_command"), py::arg("progress"),
       py::arg("on_iteration"), py::arg("program"));
 
   m.def(
