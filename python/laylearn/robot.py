@@ -7,6 +7,8 @@
     cam = r.camera(seed=1); cam.observe()           # the ball percept of the current frame
     walk = laylearn.robot.Walk("configs/gait-learned.yaml"); walk.command(forward=1)
     walk.step(r, frames=250)                        # two seconds of the trot
+    a = laylearn.robot.Acquisition(r, gait="configs/gait-learned.yaml", seed=1)
+    a.step(frames=5000)                             # Fig. 4 until the trial is over
 
 The GIL is released while frames are simulated.
 """
@@ -15,6 +17,7 @@ from ._laylearn import robot as _robot
 Robot = _robot.Robot
 Camera = _robot.Camera
 Walk = _robot.Walk
+Acquisition = _robot.Acquisition
 JOINTS = _robot.JOINTS
 JOINT_LOWER_DEG = _robot.JOINT_LOWER_DEG
 JOINT_UPPER_DEG = _robot.JOINT_UPPER_DEG
@@ -22,5 +25,5 @@ JOINT_MAX_SPEED_DEG_S = _robot.JOINT_MAX_SPEED_DEG_S
 FRAME_SECONDS = _robot.FRAME_SECONDS
 default_stance = _robot.default_stance
 
-__all__ = ["Robot", "Camera", "Walk", "JOINTS", "JOINT_LOWER_DEG", "JOINT_UPPER_DEG",
+__all__ = ["Robot", "Camera", "Walk", "Acquisition", "JOINTS", "JOINT_LOWER_DEG", "JOINT_UPPER_DEG",
            "JOINT_MAX_SPEED_DEG_S", "FRAME_SECONDS", "default_stance"]

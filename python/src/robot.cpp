@@ -17,6 +17,8 @@
 #include "robot/perception_config.hpp"
 #include "robot/robot.hpp"
 #include "robot/walk_engine.hpp"
+#include "tasks/acquisition_behaviour.hpp"
+#include "tasks/acquisition_policy.hpp"
 
 namespace laylearn::python {
 namespace {
@@ -112,6 +114,79 @@ class PyCamera {
   py::object owner_;  // keeps the robot alive
   std::unique_ptr<Rng> rng_;
   std::unique_ptr<BallPerception> perception_;
+};
+
+GaitParams gait_arg(const py::object& gait) {
+  if (gait.is_none()) return read_gait_file(initial_gait_path());
+  if (py::isinstance<py::dict>(gait)) return gait_from_config(config_node(gait, "gait", "policy"));
+  return read_gait_file(py::str(gait).cast<std::string>());
+}
+
+AcquisitionParams acquisition_arg(const py::object& policy) {
+  AcquisitionParams a;
+  if (policy.is_none()) return a;
+  const auto d = policy.cast<py::dict>();
+  double* fields[] = {&a.slowdown_dist, &a.slowdown_factor, &a.capture_angle, &a.capture_dist,
+                      &a.turn_cutoff};
+  const auto& names = AcquisitionParams::names();
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k).cast<std::string>();
+    std::size_t i = 0;
+    while (i < names.size() && names[i] != key) ++i;
+    if (i == names.size())
+      throw py::value_error("policy: '" + key + "' is not an acquisition parameter");
+    *fields[i] = py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
+  }
+  return a;
+}
+
+// Fig. 4's behaviour on a robot, with its three sensor noise streams of its own.
+class PyAcquisition {
+ public:
+  PyAcquisition(py::object robot, const GaitParams& gait, const AcquisitionParams& params,
+                const PerceptionConfig& perception, std::uint64_t seed)
+      : owner_(std::move(robot)),
+        perception_rng_(std::make_unique<Rng>(ball_perception_rng(Seed(seed)))),
+        localisation_rng_(std::make_unique<Rng>(localisation_rng(Seed(seed)))),
+        imu_rng_(std::make_unique<Rng>(imu_rng(Seed(seed)))) {
+    Robot& r = owner_.cast<PyRobot&>().robot();
+    if (!r.robot_model().has_ball()) throw py::value_error("the behaviour needs a scene with a ball");
+    behaviour_ = std::make_unique<AcquisitionBehaviour>(r, gait, params, perception,
+                                                        BehaviourSettings{}, *perception_rng_,
+                                                        *localisation_rng_, *imu_rng_);
+    behaviour_->begin_trial();
+  }
+  py::dict step(int frames) {
+    if (frames < 1) throw py::value_error("frames: a whole number >= 1");
+    Robot& r = owner_.cast<PyRobot&>().robot();
+    std::vector<std::string> events;
+    int camera_frames = 0, ran = 0;
+    bool over = false;
+    {
+      py::gil_scoped_release release;
+      while (ran < frames && !over) {
+        const BehaviourFrame f = behaviour_->step();
+        for (const char* e : f.events) events.emplace_back(e);
+        camera_frames += f.camera_frame ? 1 : 0;
+        over = f.trial_over;
+        r.step_frame();
+        ++ran;
+      }
+    }
+    py::dict d;
+    d["frames"] = ran;
+    d["events"] = events;
+    d["camera_frames"] = camera_frames;
+    d["trial_over"] = over;
+    d["state"] = std::string(state_name(behaviour_->state()));
+    return d;
+  }
+  AcquisitionBehaviour& behaviour() { return *behaviour_; }
+
+ private:
+  py::object owner_;  // keeps the robot alive
+  std::unique_ptr<Rng> perception_rng_, localisation_rng_, imu_rng_;
+  std::unique_ptr<AcquisitionBehaviour> behaviour_;
 };
 
 }  // namespace
@@ -239,12 +314,7 @@ void bind_robot(py::module_& parent) {
       .def("reset", &PyCamera::reset, "Forgets the ball and restarts the frame clock");
 
   py::class_<WalkEngine>(m, "Walk", "Kohl & Stone's trot (robot/walk_engine.hpp) on a gait")
-      .def(py::init([](const py::object& gait) {
-             if (gait.is_none()) return WalkEngine(read_gait_file(initial_gait_path()));
-             if (py::isinstance<py::dict>(gait))
-               return WalkEngine(gait_from_config(config_node(gait, "Walk gait", "policy")));
-             return WalkEngine(read_gait_file(py::str(gait).cast<std::string>()));
-           }),
+      .def(py::init([](const py::object& gait) { return WalkEngine(gait_arg(gait)); }),
            py::arg("gait") = py::none(),
            "On a gait file (configs/gait-learned.yaml), a gait {parameter: value}, or the "
            "hand-tuned initial gait (None)")
@@ -280,6 +350,35 @@ void bind_robot(py::module_& parent) {
       .def("stance", [](const WalkEngine& w) { return angles_array(w.stance(default_stance())); },
            "The walk's own stance (legs on the locus centres), the head as default_stance's")
       .def_property_readonly("nominal_speed_mm_s", &WalkEngine::nominal_speed_mm_s);
+
+  py::class_<PyAcquisition>(m, "Acquisition",
+                            "Fidelman & Stone's Fig. 4 ball acquisition on a robot "
+                            "(tasks/acquisition_behaviour.hpp)")
+      .def(py::init([](py::object robot, const py::object& gait, const py::object& policy,
+                       const py::object& perception, std::uint64_t seed) {
+             const PerceptionConfig c =
+                 perception.is_none() ? PerceptionConfig{}
+                                      : load_perception_config(py::str(perception).cast<std::string>());
+             return std::make_unique<PyAcquisition>(std::move(robot), gait_arg(gait),
+                                                    acquisition_arg(policy), c, seed);
+           }),
+           py::arg("robot"), py::arg("gait") = py::none(), py::arg("policy") = py::none(),
+           py::arg("perception") = py::none(), py::arg("seed") = 0,
+           "The behaviour on `robot` (a field scene), walking on `gait` (a gait file or dict; "
+           "None: configs/gait-initial.yaml), with the acquisition parameters `policy` (a dict "
+           "of slowdown_dist, slowdown_factor, capture_angle, capture_dist, turn_cutoff; "
+           "missing ones keep their defaults) and the senses of `perception` (a file, or the "
+           "defaults), their noise drawn from `seed`. A trial has begun.")
+      .def("step", &PyAcquisition::step, py::arg("frames") = 1,
+           "Runs up to `frames` 8 ms frames (each: the behaviour decides and sets the targets, "
+           "then the robot steps), stopping early when the trial is over; returns {frames, "
+           "events, camera_frames, trial_over, state}")
+      .def("begin_trial", [](PyAcquisition& a) { a.behaviour().begin_trial(); },
+           "A new trial: back to locating the ball")
+      .def_property_readonly("state", [](PyAcquisition& a) { return std::string(state_name(a.behaviour().state())); })
+      .def_property_readonly("attempted", [](PyAcquisition& a) { return a.behaviour().attempted(); })
+      .def_property_readonly("captured", [](PyAcquisition& a) { return a.behaviour().captured(); })
+      .def_property_readonly("sensed_tilt_deg", [](PyAcquisition& a) { return a.behaviour().sensed_tilt_deg(); });
 }
 
 }  // namespace laylearn::python

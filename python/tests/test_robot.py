@@ -73,3 +73,22 @@ def test_the_walk_engine_walks_and_the_camera_sees_the_ball():
     assert abs(p["angle_deg"]) < 5
     learned = R.Walk(laylearn.data_dir() / "configs" / "gait-learned.yaml")
     assert learned.nominal_speed_mm_s > w.nominal_speed_mm_s
+
+
+def test_the_acquisition_behaviour_runs_a_trial_on_a_robot():
+    def trial(seed):
+        r = R.Robot()
+        r.reset(x_mm=-1000, y_mm=0, heading_deg=0, ball=(-400, 100))
+        a = R.Acquisition(r, gait=laylearn.data_dir() / "configs" / "gait-learned.yaml",
+                          policy={"capture_dist": 110}, seed=seed)
+        assert a.state == "search" and not a.attempted
+        out = a.step(frames=5000)
+        return out, a.attempted, a.captured, r.torso_pose
+    out, attempted, captured, pose = trial(1)
+    assert out["trial_over"] and out["frames"] < 5000 and out["camera_frames"] > 0
+    assert attempted and "capture_attempt" in out["events"]
+    assert ("success" in out["events"]) == captured
+    assert pose["x_mm"] > -900  # it walked to the ball
+    assert trial(1) == (out, attempted, captured, pose)  # the same seed, the same trial
+    with pytest.raises(ValueError, match="not an acquisition parameter"):
+        R.Acquisition(R.Robot(), policy={"speed": 1})
