@@ -32,6 +32,7 @@ from ._laylearn import (  # noqa: E402
     python_task_names,
     read_jsonl,
     read_yaml,
+    register_learner,
     register_task,
     task_names,
 )
@@ -50,6 +51,6 @@ from .runs import (  # noqa: E402
 __all__ = [
     "InputError", "Learner", "ParameterSpace", "RobotFailure", "Seed", "StopRequested", "Task",
     "TrialOutcome", "data_dir", "dumps", "learner_names", "make_learner", "make_task", "python_task_names",
-    "read_jsonl", "read_yaml", "register_task", "task_names",
+    "read_jsonl", "read_yaml", "register_learner", "register_task", "task_names",
     "LearnResult", "Run", "Stack", "StackResult", "learn", "program", "report", "reproduce", "run",
 ]
