@@ -149,6 +149,7 @@ void bind_runs(py::module_& m) {
          const py::object& on_iteration, const std::string& program) {
         LineSink sink(progress);
         std::ostream progress_stream(&sink);
+        progress_stream.exceptions(std::ios::badbit);  // the callable's exception stops the run
         PythonObserver observer(on_iteration);
         LearnSummary s;
         {
@@ -189,6 +190,7 @@ void bind_runs(py::module_& m) {
          const std::string& program) {
         LineSink sink(progress);
         std::ostream progress_stream(&sink);
+        progress_stream.exceptions(std::ios::badbit);  // the callable's exception stops the run
         PythonObserver observer(on_iteration);
         StackSummary s;
         std::optional<ReportFiles> r;
@@ -242,6 +244,7 @@ void bind_runs(py::module_& m) {
         if (plan && quick) throw py::value_error("plan= or quick=True, not both");
         LineSink sink(progress);
         std::ostream progress_stream(&sink);
+        progress_stream.exceptions(std::ios::badbit);  // the callable's exception stops the run
         PythonObserver observer(on_iteration);
         ReproduceSummary s;
         {
@@ -285,6 +288,7 @@ void bind_runs(py::module_& m) {
       [](const std::filesystem::path& dir, const py::object& progress) {
         LineSink sink(progress);
         std::ostream progress_stream(&sink);
+        progress_stream.exceptions(std::ios::badbit);  // the callable's exception stops the run
         ReportFiles r;
         {
           py::gil_scoped_release release;

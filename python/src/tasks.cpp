@@ -280,7 +280,16 @@ void bind_tasks(py::module_& m) {
   m.def(
       "register_task",
       [](const std::string& name, const py::function& function, const std::string& score_unit,
-         const py::object& value_range, const py::object& settings) {
+         const py::object& value_range, const py::object& settings, const py::object& inputs) {
+        std::vector<TaskInput> accepted;
+        if (!inputs.is_none()) {
+          for (const auto& [setting, what] : inputs.cast<std::vector<std::pair<std::string, std::string>>>()) {
+            if (settings.is_none() || !settings.cast<py::dict>().contains(py::str(setting)))
+              throw py::value_error("inputs: the setting '" + setting +
+                                    "' a lower layer's result goes into must be one of settings");
+            accepted.push_back({setting, what});
+          }
+        }
         auto e = std::make_shared<PythonTaskEntry>();
         e->function = function;
         e->score_unit = score_unit;
@@ -308,7 +317,7 @@ void bind_tasks(py::module_& m) {
           register_task(name, [name](const ConfigNode& node, const ParameterSpace& space,
                                      const std::filesystem::path&) {
             return make_python_task(name, node, space);
-          });
+          }, accepted);
         } catch (...) {
           PythonTaskTable& t = python_tasks();
           std::lock_guard lock(t.mutex);
@@ -318,11 +327,15 @@ void bind_tasks(py::module_& m) {
       },
       py::arg("name"), py::arg("function"), py::kw_only(), py::arg("score_unit") = "score",
       py::arg("value_range") = py::none(), py::arg("settings") = py::none(),
+      py::arg("inputs") = py::none(),
       "Registers a Python task under `name` beside the C++ tasks: learn and experiment files "
       "name it in task:. function(policy: dict, trials: int, seed: int[, settings: dict]) returns "
       "`trials` outcomes (TrialOutcome, (value, robot_seconds[, detail]) or a dict). With "
       "settings={key: default}, the task node may set those keys and the function gets them "
-      "as a fourth argument. A name is registered once per process.");
+      "as a fourth argument. inputs=[(setting, what)] lists the settings through which a layer of "
+      "a stack receives a lower layer's result (uses:, docs/layered-learning.md): the stack "
+      "writes the lower result.yaml's path into that setting. A name is registered once per "
+      "process.");
   m.def("python_task_names", [] {
     std::vector<std::string> out;
     PythonTaskTable& t = python_tasks();

@@ -194,3 +194,68 @@ final_trials: 4
     laylearn.learn(f, tmp_path / "run", resume=True)
     assert (tmp_path / "run" / "iterations.jsonl").read_bytes() == \
         (tmp_path / "whole" / "iterations.jsonl").read_bytes()
+
+
+def test_an_exception_from_progress_stops_the_run_resumably(tmp_path):
+    lines = []
+
+    def progress(line):
+        lines.append(line)
+        if len(lines) == 3:
+            raise RuntimeError("enough")
+
+    with pytest.raises(RuntimeError, match="enough"):
+        laylearn.learn(config(tmp_path), tmp_path / "p", progress=progress)
+    assert laylearn.Run(tmp_path / "p").checkpoint()["iterations"] == 3
+    laylearn.learn(config(tmp_path), tmp_path / "p", resume=True)
+    laylearn.learn(config(tmp_path), tmp_path / "whole")
+    assert (tmp_path / "p" / "iterations.jsonl").read_bytes() == \
+        (tmp_path / "whole" / "iterations.jsonl").read_bytes()
+
+
+def shifted(policy, trials, seed, settings):
+    """The top layer: its optimum is the lower layer's learned (a, b) moved by (1, 1)."""
+    lower = laylearn.read_yaml(settings["lower"])["policy"]
+    rng = np.random.default_rng(seed)
+    return [(-(policy["x"] - lower["a"] - 1) ** 2 - (policy["y"] - lower["b"] - 1) ** 2
+             + rng.normal(0, 0.1), 1.0) for _ in range(trials)]
+
+
+laylearn.register_task("py_shifted", shifted, settings={"lower": None},
+                       inputs=[("lower", "the lower layer's (a, b), which this layer's optimum follows")])
+
+
+def test_a_python_task_as_an_upper_layer_of_a_stack(source, tmp_path):
+    f = tmp_path / "stack.yaml"
+    f.write_text("""\
+seed: 1
+robots: 2
+layers:
+  - name: bottom
+    task: {name: noisy_quadratic, optimum: {a: 3, b: -2}, noise_sd: 0.5}
+    space:
+      - {name: a, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: b, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2}
+    trials_per_policy: 2
+    budget: {iterations: 15}
+    final_trials: 10
+  - name: top
+    uses: [bottom]
+    task: {name: py_shifted}
+    space:
+      - {name: x, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2}
+    trials_per_policy: 2
+    budget: {iterations: 15}
+    final_trials: 10
+""")
+    s = laylearn.run(f, tmp_path / "stack", report=False)
+    layers = s.stack.layers
+    bottom, top = layers["bottom"].policy, layers["top"].policy
+    assert top["x"] == pytest.approx(bottom["a"] + 1, abs=1)
+    assert top["y"] == pytest.approx(bottom["b"] + 1, abs=1)
+    assert layers["top"].config["task"]["lower"].endswith("bottom/result.yaml")
+    with pytest.raises(ValueError, match="must be one of settings"):
+        laylearn.register_task("py_bad_inputs", shifted, inputs=[("lower", "x")])
