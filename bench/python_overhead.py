@@ -95,6 +95,39 @@ def cpp_frame_us(bench):
     raise RuntimeError("robot_bench gave no median")
 
 
+TASK_CONFIG = """\
+layer: q
+seed: 1
+robots: {robots}
+task: {task}
+space:
+  - {{name: x, initial: 0, increment: 0.5, lower: -10, upper: 10}}
+  - {{name: y, initial: 0, increment: 0.5, lower: -10, upper: 10}}
+learner: {{name: policy_gradient, policies_per_iteration: 15}}
+trials_per_policy: 3
+budget: {{iterations: 100}}
+final_trials: 3
+"""
+
+
+def learning_run_us_per_trial(laylearn, tmp, task, robots):
+    """Wall microseconds per trial of a 100-iteration learning run (4503 trials, logs and
+    checkpoints included) of a quadratic, as the C++ task or as a Python task."""
+    import shutil
+    f = Path(tmp) / "q.yaml"
+    f.write_text(TASK_CONFIG.format(robots=robots, task=task))
+    out = Path(tmp) / "run"
+    shutil.rmtree(out, ignore_errors=True)
+    t0 = time.perf_counter()
+    r = laylearn.learn(f, out)
+    return (time.perf_counter() - t0) / r.trials * 1e6
+
+
+def py_quadratic(policy, trials, seed):
+    v = -((policy["x"] - 3) ** 2 + (policy["y"] + 2) ** 2)
+    return [(v, 1.0)] * trials
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", default="build/release", help="the build folder")
@@ -128,12 +161,28 @@ def main():
     fc = statistics.median(x[0] for x in frames)
     fp = statistics.median(x[1] for x in frames)
     fe = statistics.median(x[2] for x in frames)
+    import tempfile
+    laylearn.register_task("bench_py_quadratic", py_quadratic)
+    runs = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in range(args.rounds):
+            row = [learning_run_us_per_trial(laylearn, tmp, task, robots)
+                   for task in ("{name: noisy_quadratic, optimum: {x: 3, y: -2}, noise_sd: 0}",
+                                "{name: bench_py_quadratic}") for robots in (1, 2)]
+            runs.append(row)
+            print(f"round {r + 1}: a learning run, per trial: C++ task {row[0]:.1f} us "
+                  f"(2 robots {row[1]:.1f}), Python task {row[2]:.1f} us (2 robots {row[3]:.1f})",
+                  flush=True)
+    lr = [statistics.median(x[i] for x in runs) for i in range(4)]
     print(f"median of {args.rounds} rounds: C++ {c:.2f} us, Python {p:.2f} us per ask+tell "
           f"(15 policies of 12 parameters); Python/C++ {p / c:.2f}, overhead {p - c:.2f} us, "
           f"of which the scores in numpy {sc:.2f} us and the binding {p - c - sc:.2f} us")
     print(f"median of {args.rounds} rounds: a standing 8 ms frame: C++ {fc:.1f} us, "
           f"Robot.step {fp:.1f} us ({fp / fc:.2f}), Ers7Joints-v0 step {fe:.1f} us "
           f"({fe / fc:.2f})")
+    print(f"median of {args.rounds} rounds: a learning run of the quadratic, per trial: C++ task "
+          f"{lr[0]:.1f} us (2 robots {lr[1]:.1f}), Python task {lr[2]:.1f} us (2 robots "
+          f"{lr[3]:.1f})")
 
 
 if __name__ == "__main__":
