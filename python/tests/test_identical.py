@@ -139,3 +139,13 @@ def test_bad_input_is_the_programs_input_error(source, tmp_path):
     with pytest.raises(laylearn.InputError, match="done"):
         laylearn.learn(source / "configs" / "quadratic.yaml", tmp_path / "done")
     assert (tmp_path / "done" / "iterations.jsonl").read_bytes() == before
+
+
+def test_the_command_backend_uses_the_packages_program(source, tmp_path):
+    config = source / "configs" / "quadratic.yaml"
+    laylearn.learn(config, tmp_path / "command", backend="command")
+    laylearn.learn(config, tmp_path / "threads")
+    run = laylearn.Run(tmp_path / "command")
+    assert run.config["backend"]["command"] == f"'{laylearn.program()}' robot serve"
+    assert (tmp_path / "command" / "iterations.jsonl").read_bytes() == \
+        (tmp_path / "threads" / "iterations.jsonl").read_bytes()
