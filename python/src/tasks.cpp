@@ -14,6 +14,7 @@
 #include "convert.hpp"
 #include "core/errors.hpp"
 #include "core/task.hpp"
+#include "eval/evaluator.hpp"
 #include "python_task.hpp"
 #include "tasks/task_registry.hpp"
 
@@ -214,13 +215,51 @@ class PyTask {
     if (!worker_) worker_ = task_->make_worker();
     return worker_->evaluate(p, trials, s, nullptr);
   }
+  // A batch on `robots` robots, each on a C++ thread of its own (eval/evaluator.hpp's
+  // ThreadEvaluator): results in the order given, the same whatever the number of robots.
+  std::vector<std::vector<TrialOutcome>> evaluate_many(const py::sequence& policies, int trials,
+                                                       const py::sequence& seeds, int robots) {
+    if (trials < 1) throw py::value_error("trials: a whole number >= 1, not " + std::to_string(trials));
+    if (robots < 1 || robots > 1024) throw py::value_error("robots: a whole number from 1 to 1024");
+    if (policies.size() != seeds.size())
+      throw py::value_error("evaluate_many takes one seed per policy: " +
+                            std::to_string(policies.size()) + " policies, " +
+                            std::to_string(seeds.size()) + " seeds");
+    std::vector<EvalJob> jobs;
+    for (std::size_t i = 0; i < policies.size(); ++i) {
+      EvalJob j{policy_arg(task_->space(), policies[i]), trials, seed_arg(seeds[i])};
+      if (!task_->space().contains(j.policy))
+        throw py::value_error("policy " + std::to_string(i) + " lies outside the space's bounds");
+      jobs.push_back(std::move(j));
+    }
+    std::vector<EvalResult> results;
+    {
+      py::gil_scoped_release release;
+      std::lock_guard lock(mutex_);
+      if (!evaluator_ || evaluator_->robots() != robots) {
+        evaluator_.reset();
+        evaluator_ = std::make_unique<ThreadEvaluator>(*task_, robots);
+      }
+      results = evaluator_->evaluate(jobs, nullptr);
+    }
+    std::vector<std::vector<TrialOutcome>> out;
+    for (EvalResult& r : results) out.push_back(std::move(r.trials));
+    return out;
+  }
   double score(const std::vector<TrialOutcome>& trials) const { return task_->aggregate(trials); }
   const Task& task() const { return *task_; }
+  ~PyTask() {
+    // The robots' threads may call into Python (a Python task): stop them without the GIL.
+    py::gil_scoped_release release;
+    evaluator_.reset();
+    worker_.reset();
+  }
 
  private:
   std::unique_ptr<Task> task_;
   std::mutex mutex_;
   std::unique_ptr<Worker> worker_;
+  std::unique_ptr<ThreadEvaluator> evaluator_;
 };
 
 }  // namespace
@@ -255,6 +294,11 @@ void bind_tasks(py::module_& m) {
       .def("evaluate", &PyTask::evaluate, py::arg("policy"), py::arg("trials"), py::arg("seed"),
            "Runs `trials` trials of `policy` on this task's robot: trial k draws from "
            "Seed(seed).child(k), as in a learning run. The GIL is released while it runs.")
+      .def("evaluate_many", &PyTask::evaluate_many, py::arg("policies"), py::arg("trials"),
+           py::arg("seeds"), py::arg("robots") = 2,
+           "Evaluates a batch: policy i's `trials` trials from seeds[i], on `robots` robots "
+           "stepping on C++ threads at once (the GIL released; Python tasks take it per call). "
+           "A list of trial lists, in the order given, the same whatever the number of robots.")
       .def("score", &PyTask::score, py::arg("trials"),
            "The task's score of a policy's trials (the mean value by default)")
       .def_property_readonly("name", [](const PyTask& t) { return t.task().name(); })

@@ -259,3 +259,20 @@ layers:
     assert layers["top"].config["task"]["lower"].endswith("bottom/result.yaml")
     with pytest.raises(ValueError, match="must be one of settings"):
         laylearn.register_task("py_bad_inputs", shifted, inputs=[("lower", "x")])
+
+
+def test_evaluate_many_runs_a_batch_on_robot_threads():
+    space = laylearn.ParameterSpace([
+        {"name": "speed", "initial": 9, "increment": 0.3, "lower": 3, "upper": 15},
+        {"name": "angle", "initial": 45, "increment": 2, "lower": 5, "upper": 80}])
+    policies = [space.initial + [0.3 * i, -i] for i in range(6)]
+    seeds = [laylearn.Seed(9).child(i) for i in range(6)]
+    for task in (laylearn.make_task({"name": "py_throw"}, space),
+                 laylearn.make_task({"name": "noisy_quadratic", "optimum": {"speed": 9, "angle": 40}},
+                                    space)):
+        CALLS["threads"].clear()
+        one = task.evaluate_many(policies, 3, seeds, robots=1)
+        three = task.evaluate_many(policies, 3, seeds, robots=3)
+        assert one == three == [task.evaluate(p, 3, s) for p, s in zip(policies, seeds)]
+    with pytest.raises(ValueError, match="one seed per policy"):
+        task.evaluate_many(policies, 3, seeds[:2])
