@@ -161,14 +161,17 @@ def learn(config: PathLike, out: PathLike, *, seed: Optional[int] = None,
 
 
 def run(experiment: PathLike, out: PathLike, *, seed: Optional[int] = None,
-        robots: Optional[int] = None, resume: bool = False, backend: Optional[str] = None,
-        robot_command: Optional[str] = None, report: bool = True,
+        robots: Optional[int] = None, resume: bool = False, relearn: bool = True,
+        backend: Optional[str] = None, robot_command: Optional[str] = None, report: bool = True,
         progress: Union[None, bool, Callable[[str], Any]] = None,
         on_iteration: Optional[Callable[[dict], Any]] = None) -> StackResult:
-    """``laylearn run EXPERIMENT --out OUT [--seed S] [--robots R] [--resume] ...``: learns (or
-    resumes) a stack of layers bottom-up, then writes its report (``report=False``: not)."""
+    """``laylearn run EXPERIMENT --out OUT [--seed S] [--robots R] [--resume [--no-relearn]]
+    ...``: learns (or resumes) a stack of layers bottom-up, then writes its report
+    (``report=False``: not). A resumed stack whose experiment changed re-learns the layers it
+    makes stale; ``relearn=False`` refuses instead (docs/layered-learning.md, "Stale layers")."""
     s = _laylearn._run(os.fspath(experiment), os.fspath(out), _seed(seed), robots, bool(resume),
-                       backend, robot_command, bool(report), progress, on_iteration, program())
+                       bool(relearn), backend, robot_command, bool(report), progress,
+                       on_iteration, program())
     return StackResult(stack=Stack(s["dir"]), layers=s["layers"], report=s["report"])
 
 

@@ -184,7 +184,7 @@ void bind_runs(py::module_& m) {
   m.def(
       "_run",
       [](const std::filesystem::path& experiment, const std::filesystem::path& out,
-         std::optional<std::uint64_t> seed, std::optional<int> robots, bool resume,
+         std::optional<std::uint64_t> seed, std::optional<int> robots, bool resume, bool relearn,
          std::optional<std::string> backend, std::optional<std::string> robot_command,
          bool report, const py::object& progress, const py::object& on_iteration,
          const std::string& program) {
@@ -203,7 +203,8 @@ void bind_runs(py::module_& m) {
                                                       .resume = resume,
                                                       .backend = backend_override(backend, robot_command)});
           for (Layer& l : e.layers) fill_robot_command(l.config.backend, e.file.string(), program);
-          s = run_stack(e, out, resume, progress_stream, &observer);
+          s = run_stack(e, out, StackResume{.resume = resume, .relearn_stale = relearn},
+                        progress_stream, &observer);
           if (report) r = write_report(s.dir, progress_stream);
         }
         py::dict d;
@@ -232,8 +233,8 @@ void bind_runs(py::module_& m) {
         return d;
       },
       py::arg("experiment"), py::arg("out"), py::arg("seed"), py::arg("robots"), py::arg("resume"),
-      py::arg("backend"), py::arg("robot_command"), py::arg("report"), py::arg("progress"),
-      py::arg("on_iteration"), py::arg("program"));
+      py::arg("relearn"), py::arg("backend"), py::arg("robot_command"), py::arg("report"),
+      py::arg("progress"), py::arg("on_iteration"), py::arg("program"));
 
   m.def(
       "_reproduce",

@@ -127,6 +127,25 @@ def test_run_writes_the_programs_stack(source, tmp_path):
     assert s.stack.manifest()["layers"][1]["status"] == "finished"
 
 
+def test_a_resumed_stack_with_a_changed_layer_relearns_it_or_refuses(source, tmp_path):
+    experiment = tmp_path / "stack.yaml"
+    text = (source / "configs" / "layered-quadratic.yaml").read_text()
+    experiment.write_text(text)
+    laylearn.run(experiment, tmp_path / "s", report=False)
+    last = text.rindex("final_trials: 30")
+    experiment.write_text(text[:last] + "final_trials: 31" + text[last + len("final_trials: 30"):])
+    manifest = (tmp_path / "s" / "manifest.json").read_bytes()
+    with pytest.raises(laylearn.InputError, match=r"layers\[1\]\.final_trials"):
+        laylearn.run(experiment, tmp_path / "s", resume=True, relearn=False, report=False)
+    assert (tmp_path / "s" / "manifest.json").read_bytes() == manifest
+    lines = []
+    s = laylearn.run(experiment, tmp_path / "s", resume=True, report=False, progress=lines.append)
+    assert any(l.startswith("stale: 'top' (its config changed at layers[1].final_trials)")
+               for l in lines), lines
+    assert [l["learned_now"] for l in s.layers] == [False, True]
+    assert (tmp_path / "s" / "stale" / "top-1" / "result.yaml").is_file()
+
+
 def test_bad_input_is_the_programs_input_error(source, tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text((source / "configs" / "quadratic.yaml").read_text().replace(
