@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.582745247847782
+  front_locus_x: 1.4698468428108746
+  front_locus_y: 2.7547525574865617
+  rear_locus_height: 3.086641398113022
+  rear_locus_x: 1.2353361588446266
+  rear_locus_y: -2.703018298225066
+  locus_length: 7.858395201338463
+  skew_multiplier: 0.22499669395159203
+  front_body_height: 11.556052754916475
+  rear_body_height: 10.654224710429965
+  locus_time: 0.464764646001933
+  ground_fraction: 0.39139277154323115
+task: "gait_traversal"
+layer: "gait"
+learner: "policy_gradient"
+score: 363.82524941790257
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 14461.832000001998
+seed: 1
