@@ -11,6 +11,15 @@
 #include "core/format.hpp"
 
 namespace laylearn {
+
+std::string layer_dir(const std::string& layer) { return "layers/" + layer; }
+std::string layer_result(const std::string& layer) { return layer_dir(layer) + "/result.yaml"; }
+std::string layer_part(const std::string& layer, const std::string& part_layer) {
+  return layer_dir(layer) + "/parts/" + part_layer + ".yaml";
+}
+std::string ManifestLayer::dir() const { return layer_dir(name); }
+std::string ManifestLayer::result() const { return layer_result(name); }
+std::string ManifestLayer::part(const std::string& layer) const { return layer_part(name, layer); }
 namespace {
 
 using ojson = nlohmann::ordered_json;
@@ -60,8 +69,8 @@ void write_manifest(const std::filesystem::path& file, const Manifest& m) {
                    {"dir", l.dir()},
                    {"result", l.result()},
                    {"result_sha256", l.result_sha256 ? ojson(*l.result_sha256) : ojson()}};
-    if (l.config_sha256) layer["config_sha256"] = *l.config_sha256;
-    if (l.config_sha256) {
+    if (l.config_sha256) {  // the inputs are recorded with the config they were made from
+      layer["config_sha256"] = *l.config_sha256;
       ojson inputs = ojson::array();
       for (const auto& [lower, hash] : l.inputs) {
         inputs.push_back({{"layer", lower}, {"result_sha256", hash}});

@@ -36,11 +36,17 @@ struct ManifestLayer {
   // and of each used lower layer's result. Unset in manifests written before they were recorded.
   std::optional<std::string> config_sha256;
   std::vector<std::pair<std::string, std::string>> inputs;  // {lower layer, its result's SHA-256}
-  // Paths relative to the stack directory.
-  std::string dir() const { return "layers/" + name; }
-  std::string result() const { return dir() + "/result.yaml"; }
-  std::string part(const std::string& layer) const { return dir() + "/parts/" + layer + ".yaml"; }
+  // Paths relative to the stack directory (the free functions below).
+  std::string dir() const;
+  std::string result() const;
+  std::string part(const std::string& layer) const;
 };
+
+// A layer's files, relative to the stack directory: its run directory, its frozen result, and
+// the part of it that belongs to `part_layer` (a layer that re-opens lower parameters).
+std::string layer_dir(const std::string& layer);
+std::string layer_result(const std::string& layer);
+std::string layer_part(const std::string& layer, const std::string& part_layer);
 
 struct Manifest {
   std::vector<ManifestLayer> layers;

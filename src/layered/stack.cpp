@@ -156,7 +156,7 @@ Staleness find_stale(const StackDirectory& dir, const YAML::Node& saved,
     if (!top.empty()) mark(name, "the experiment's " + top + " changed");
     const std::string d = first_config_difference(saved["layers"][k], resolved["layers"][k]);
     if (!d.empty()) {
-      const std::string key = "layers[" + std::to_string(k) + "]" + (d.empty() ? "" : "." + d);
+      const std::string key = "layers[" + std::to_string(k) + "]." + d;
       if (st.first_key.empty()) st.first_key = key;
       mark(name, "its config changed at " + key);
     }
@@ -402,14 +402,13 @@ PartsPlan plan_parts(const Experiment& e, const Layer& layer,
 void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
                  const StackDirectory& dir, const std::map<std::string, fs::path>& results,
                  RobotPool* pool, std::ostream& progress) {
-  const ManifestLayer paths{layer.name, {}, {}, {}, LayerStatus::pending, {}, {}, {}, {}};
   const Policy policy = read_policy_file(results.at(layer.name).string(), plan.joint.space);
-  fs::create_directories(dir.root / paths.dir() / "parts");
-  write_policy_file(dir.root / paths.part(layer.name), layer.config.space,
+  fs::create_directories(dir.root / layer_dir(layer.name) / "parts");
+  write_policy_file(dir.root / layer_part(layer.name, layer.name), layer.config.space,
                     own_policy(layer, plan.joint.space, policy),
                     {{"task", layer.config.task.at("name").as_string()},
                      {"layer", layer.name},
-                     {"part_of", paths.result()}});
+                     {"part_of", layer_result(layer.name)}});
   for (std::size_t i = 0; i < layer.reopen.size(); ++i) {
     const LayerReopen& r = layer.reopen[i];
     const auto& [lower, config] = plan.lowers.at(i);
@@ -438,14 +437,14 @@ void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
                                            {"detail", o.detail}};
       trials += line.dump() + "\n";
     }
-    write_file_atomically(dir.root / paths.dir() / "parts" / (r.layer + "-trials.jsonl"), trials);
+    write_file_atomically(dir.root / layer_dir(layer.name) / "parts" / (r.layer + "-trials.jsonl"), trials);
     const ConfigNode own_result = ConfigNode::load_file(original.string());
     const double before = own_result.at("score").as_double();
-    write_policy_file(dir.root / paths.part(r.layer), config.space, refined,
+    write_policy_file(dir.root / layer_part(layer.name, r.layer), config.space, refined,
                       {{"task", task->name()},
                        {"layer", r.layer},
                        {"refined_by", layer.name},
-                       {"part_of", paths.result()},
+                       {"part_of", layer_result(layer.name)},
                        {"score", measured.score},
                        {"score_unit", task->score_unit()},
                        {"trials", std::int64_t{config.final_trials}},
