@@ -13,6 +13,10 @@ foreach(room IN LISTS laylearn_rooms)
   install(DIRECTORY src/${room}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/laylearn/${room}
           FILES_MATCHING PATTERN "*.hpp" PATTERN "web" EXCLUDE)
 endforeach()
+# The renderer (robot/scene_render.hpp) is a library of the robot room's, with Mesa behind it.
+set_target_properties(laylearn_render PROPERTIES EXPORT_NAME render)
+add_library(laylearn::render ALIAS laylearn_render)
+list(APPEND laylearn_libraries laylearn_render)
 # Everything at once: laylearn::laylearn.
 add_library(laylearn_all INTERFACE)
 target_link_libraries(laylearn_all INTERFACE ${laylearn_libraries})
