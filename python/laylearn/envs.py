@@ -10,6 +10,8 @@ So each layer is a bandit problem for any black-box or RL library.
     Ers7Acquisition-v0   configs/acquisition.yaml: the acquisition parameters, reward the
                          capture rate of 12 trials walked on configs/gait-learned.yaml
     LayerEnv(config)     the same for any learn config (a C++ or a Python task)
+    Ers7Joints-v0        the robot itself, joint by joint at the 8 ms servo frame
+    Ers7JointsVectorEnv  n such robots stepped together on C++ threads (Gymnasium's vector API)
 
 The API follows Gymnasium's (``reset(seed=None, options=None) -> (obs, info)``,
 ``step(action) -> (obs, reward, terminated, truncated, info)``, ``action_space``,
@@ -276,47 +278,44 @@ class Ers7JointsEnv(Env):
                  the ball 300 to 700 mm ahead within 20 deg of its heading, both drawn from the
                  environment's generator (a seeded reset fixes the episode); the camera's noise
                  is seeded from it too
+    render       ``render_mode="rgb_array"``: ``render()`` returns the scene as it is now, a
+                 (height, width, 3) uint8 array drawn by MuJoCo off screen (Robot.render):
+                 ``camera="follow"`` (default) from behind and above the robot, ``"head"`` the
+                 robot's own camera; ``render_fps`` is the step rate, 125 / frame_skip.
+                 ``render_mode="ansi"``: a line of text (time, torso, ball).
     """
 
-    metadata = {"render_modes": ["ansi"]}
+    metadata = {"render_modes": ["ansi", "rgb_array"], "render_fps": 125}
 
     def __init__(self, render_mode: Optional[str] = None, frame_skip: int = 1,
-                 max_frames: int = 1250):
+                 max_frames: int = 1250, width: int = 480, height: int = 360,
+                 camera: str = "follow"):
         from . import robot as _robot
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: one of {self.metadata['render_modes']} or None, "
                              f"not {render_mode!r}")
         if frame_skip < 1 or max_frames < 1:
             raise ValueError("frame_skip and max_frames: whole numbers >= 1")
+        if camera not in ("follow", "head"):
+            raise ValueError(f"camera: 'follow' or 'head', not {camera!r}")
+        if not (1 <= int(width) <= 1280 and 1 <= int(height) <= 960):
+            raise ValueError(f"width and height: 1..1280 and 1..960 pixels, not {width} x {height}")
         self.render_mode = render_mode
         self.frame_skip = int(frame_skip)
         self.max_frames = int(max_frames)
+        self.metadata = {**type(self).metadata, "render_fps": 125 / self.frame_skip}
+        self._render_size = (int(width), int(height))
+        self._render_camera = camera
         self._R = _robot
         self.robot = _robot.Robot("field")
         self.action_space = Box(low=_robot.JOINT_LOWER_DEG, high=_robot.JOINT_UPPER_DEG,
                                 dtype=np.float64)
         self.observation_space = Box(low=-np.inf, high=np.inf, shape=(25,), dtype=np.float64)
-        self._tilt = _robot.JOINTS.index("neck_tilt")
         self._camera = None
-        self._percept = None
+        self._over = False
 
     def _observation(self):
-        r = self.robot
-        pose, vel = r.torso_pose, r.torso_velocity
-        p = self._percept
-        seen = bool(p and p["seen"])
-        return np.concatenate([
-            r.joint_angles,
-            [pose["roll_deg"], pose["pitch_deg"], pose["heading_deg"],
-             vel["forward_mm_s"], vel["left_mm_s"], vel["yaw_rate_deg_s"],
-             1.0 if seen else 0.0, p["angle_deg"] if seen else 0.0,
-             p["distance_mm"] if seen else 0.0]]).astype(np.float64)
-
-    def _captured(self) -> bool:
-        r = self.robot
-        x, y, _ = r.ball_in_body_mm
-        return bool(r.targets[self._tilt] <= -70 and r.joint_angles[self._tilt] > -70
-                    and 40 <= x <= 160 and abs(y) <= 60)
+        return self._R.joints_observation(self._camera)
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
@@ -329,41 +328,39 @@ class Ers7JointsEnv(Env):
         self.robot.reset(x_mm=x, y_mm=y, heading_deg=heading,
                          ball=(x + d * np.cos(a), y + d * np.sin(a)))
         self._camera = self.robot.camera(seed=int(g.integers(0, 2**63)))
-        self._percept = self._camera.observe()
+        self._camera.observe()
         self._frames = 0
+        self._over = False
         return self._observation(), {"ball": self.robot.ball, "torso": self.robot.torso_pose}
 
     def step(self, action):
         if self._camera is None:
             raise RuntimeError("step() before reset()")
+        if self._over:
+            raise RuntimeError("step() after the episode ended (terminated or truncated): "
+                               "reset() first")
         a = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape != (16,):
             raise ValueError(f"an action of 16 joint targets, not shape {a.shape}")
         if not np.all(np.isfinite(a)):
             raise ValueError("an action with a non-finite value")
-        walked = 0.0
-        captured = fallen = False
-        self.robot.step(a)
-        for k in range(self.frame_skip):
-            if k:
-                self.robot.step()
-            walked += self.robot.torso_velocity["forward_mm_s"] * self._R.FRAME_SECONDS / 1000
-            if self._camera.due:
-                self._percept = self._camera.observe()
-            self._frames += 1
-            captured, fallen = self._captured(), self.robot.fallen
-            if captured or fallen or self._frames >= self.max_frames:
-                break
+        r = self._R.joints_step(self._camera, a, self.frame_skip, self.max_frames - self._frames)
+        self._frames += r["frames"]
+        walked, captured, fallen = r["walked_m"], r["captured"], r["fallen"]
         reward = float(walked + (1.0 if captured else 0.0))
         terminated = bool(captured or fallen)
         truncated = bool(not terminated and self._frames >= self.max_frames)
+        self._over = terminated or truncated
         info = {"captured": captured, "fallen": fallen, "time_s": self.robot.time_s,
                 "frames": self._frames}
         return self._observation(), reward, terminated, truncated, info
 
     def render(self):
-        if self.render_mode != "ansi" or self._camera is None:
+        if self.render_mode is None or self._camera is None:
             return None
+        if self.render_mode == "rgb_array":
+            w, h = self._render_size
+            return self.robot.render(width=w, height=h, camera=self._render_camera)
         p = self.robot.torso_pose
         return (f"t={self.robot.time_s:.3f} s torso=({p['x_mm']:.0f}, {p['y_mm']:.0f}) mm "
                 f"heading={p['heading_deg']:.1f} deg ball={self.robot.ball_in_body_mm[:2]}\n")
@@ -373,3 +370,139 @@ ENVIRONMENTS["laylearn/Ers7Joints-v0"] = Ers7JointsEnv
 if _gym is not None and "laylearn/Ers7Joints-v0" not in _gym.registry:  # pragma: no cover
     _gym.register(id="laylearn/Ers7Joints-v0", entry_point=f"{__name__}:Ers7JointsEnv",
                   max_episode_steps=None)
+
+
+class Ers7JointsVectorEnv:
+    """``num_envs`` Ers7Joints-v0 robots stepped together, their physics on C++ threads.
+
+    Gymnasium's vector API (``gymnasium.vector.VectorEnv`` when Gymnasium is importable): batched
+    ``observation_space`` (num_envs, 25) and ``action_space`` (num_envs, 16), and
+    ``single_observation_space`` / ``single_action_space`` as Ers7Joints-v0's.
+    ``reset(seed=s)`` seeds robot i with ``s + i`` (a list seeds each its own), as Gymnasium's
+    SyncVectorEnv does, so robot i's episode is exactly Ers7JointsEnv's after ``reset(seed=s+i)``
+    with the same actions, whatever ``threads``. ``step(actions)`` returns ``(obs, rewards,
+    terminations, truncations, infos)`` as arrays; ``infos`` holds ``captured``, ``fallen``,
+    ``frames`` and ``time_s`` arrays, each with its ``_``-prefixed mask (all True). A robot whose
+    episode ended is reset at its next step (Gymnasium's next-step autoreset,
+    ``metadata["autoreset_mode"]``): that step ignores its action and returns its new first
+    observation, reward 0, and neither flag. ``threads`` (default: 2) bounds the C++ threads one
+    step uses; ``render_mode="rgb_array"``: ``render()`` returns one picture per robot.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 125, "autoreset_mode": "NextStep"}
+
+    def __init__(self, num_envs: int = 2, frame_skip: int = 1, max_frames: int = 1250,
+                 threads: int = 2, render_mode: Optional[str] = None, width: int = 480,
+                 height: int = 360, camera: str = "follow"):
+        if num_envs < 1 or threads < 1:
+            raise ValueError("num_envs and threads: whole numbers >= 1")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode: one of {self.metadata['render_modes']} or None, "
+                             f"not {render_mode!r}")
+        self.envs = [Ers7JointsEnv(render_mode=render_mode, frame_skip=frame_skip,
+                                   max_frames=max_frames, width=width, height=height,
+                                   camera=camera) for _ in range(int(num_envs))]
+        self.num_envs, self.threads = int(num_envs), int(threads)
+        self.frame_skip, self.max_frames = int(frame_skip), int(max_frames)
+        self.render_mode = render_mode
+        self.metadata = {**type(self).metadata, "render_fps": 125 / self.frame_skip}
+        one = self.envs[0]
+        self.single_action_space = one.action_space
+        self.single_observation_space = one.observation_space
+        n = self.num_envs
+        self.action_space = Box(low=np.tile(one.action_space.low, (n, 1)),
+                                high=np.tile(one.action_space.high, (n, 1)), dtype=np.float64)
+        self.observation_space = Box(low=-np.inf, high=np.inf, shape=(n, 25), dtype=np.float64)
+        self._R = one._R
+        self._stepper = one._R.JointsStepper(threads=min(self.threads, self.num_envs))
+        self._ended = None
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def reset(self, *, seed=None, options: Optional[dict] = None):
+        if options:
+            raise ValueError(f"reset takes no options, not {options!r}")
+        if seed is None:
+            seeds = [None] * self.num_envs
+        elif isinstance(seed, (int, np.integer)):
+            seeds = [int(seed) + i for i in range(self.num_envs)]
+        else:
+            seeds = list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"seed: an int or {self.num_envs} seeds, not {len(seeds)}")
+        obs, infos = [], []
+        for env, s in zip(self.envs, seeds):
+            o, i = env.reset(seed=s)
+            obs.append(o)
+            infos.append(i)
+        self._cameras = [e._camera for e in self.envs]
+        self._frames = np.zeros(self.num_envs, dtype=np.int64)
+        self._ended = np.zeros(self.num_envs, dtype=bool)
+        return np.stack(obs), {"ball": [i["ball"] for i in infos],
+                               "torso": [i["torso"] for i in infos]}
+
+    def step(self, actions):
+        if self._ended is None:
+            raise RuntimeError("step() before reset()")
+        a = np.asarray(actions, dtype=np.float64)
+        if a.shape != (self.num_envs, 16):
+            raise ValueError(f"actions of shape ({self.num_envs}, 16), not {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError("an action with a non-finite value")
+        n = self.num_envs
+        obs = np.empty((n, 25))
+        rewards = np.zeros(n)
+        captured = np.zeros(n, dtype=bool)
+        fallen = np.zeros(n, dtype=bool)
+        truncated = np.zeros(n, dtype=bool)
+        time_s = np.zeros(n)
+        ended = self._ended
+        if ended.any():  # next-step autoreset: each generator goes on from its seed
+            for i in np.flatnonzero(ended):
+                obs[i], _ = self.envs[i].reset()
+            self._cameras = [e._camera for e in self.envs]
+            self._frames[ended] = 0
+        live = np.flatnonzero(~ended)
+        if live.size:
+            whole = live.size == n
+            cameras = self._cameras if whole else [self._cameras[i] for i in live]
+            r = self._stepper.step(cameras, a if whole else a[live], self.frame_skip,
+                                   (self.max_frames - self._frames[live]).tolist())
+            self._frames[live] += r["frames"]
+            captured[live], fallen[live] = r["captured"], r["fallen"]
+            rewards[live] = r["walked_m"] + r["captured"]
+            truncated[live] = ~(r["captured"] | r["fallen"]) & (self._frames[live] >= self.max_frames)
+            obs[live] = r["observation"]
+            time_s[live] = r["time_s"]
+        terminated = captured | fallen
+        self._ended = terminated | truncated
+        for i in live:  # the sub-environments' own bookkeeping, for render() and a direct step()
+            self.envs[i]._frames = int(self._frames[i])
+            self.envs[i]._over = bool(self._ended[i])
+        mask = np.ones(n, dtype=bool)
+        infos = {"captured": captured, "_captured": mask, "fallen": fallen, "_fallen": mask,
+                 "frames": self._frames.copy(), "_frames": mask, "time_s": time_s, "_time_s": mask}
+        return obs, rewards, terminated, truncated, infos
+
+    def render(self):
+        if self.render_mode is None or self._ended is None:
+            return None
+        return tuple(e.render() for e in self.envs)
+
+    def close(self):
+        for e in self.envs:
+            e.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *args):
+        self.close()
+        return False
+
+
+if _gym is not None and hasattr(_gym, "vector"):  # pragma: no cover - depends on the machine
+    Ers7JointsVectorEnv = type("Ers7JointsVectorEnv", (Ers7JointsVectorEnv, _gym.vector.VectorEnv),
+                               {"__doc__": Ers7JointsVectorEnv.__doc__})

@@ -10,7 +10,9 @@
     a = laylearn.robot.Acquisition(r, gait="configs/gait-learned.yaml", seed=1)
     a.step(frames=5000)                             # Fig. 4 until the trial is over
 
-The GIL is released while frames are simulated.
+    picture = r.render(width=480, height=360)        # (360, 480, 3) uint8 RGB, off screen
+
+The GIL is released while frames are simulated and pictures drawn.
 """
 from ._laylearn import robot as _robot
 
@@ -24,6 +26,10 @@ JOINT_UPPER_DEG = _robot.JOINT_UPPER_DEG
 JOINT_MAX_SPEED_DEG_S = _robot.JOINT_MAX_SPEED_DEG_S
 FRAME_SECONDS = _robot.FRAME_SECONDS
 default_stance = _robot.default_stance
+# Ers7Joints-v0's step and observation (laylearn.envs), one robot or many on C++ threads.
+joints_step = _robot.joints_step
+JointsStepper = _robot.JointsStepper
+joints_observation = _robot.joints_observation
 
 __all__ = ["Robot", "Camera", "Walk", "Acquisition", "JOINTS", "JOINT_LOWER_DEG", "JOINT_UPPER_DEG",
            "JOINT_MAX_SPEED_DEG_S", "FRAME_SECONDS", "default_stance"]

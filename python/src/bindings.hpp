@@ -18,6 +18,7 @@ void bind_learn(py::module_& m);   // learners by name (learn/registry.hpp)
 void bind_tasks(py::module_& m);   // tasks by name, Python tasks (tasks/task_registry.hpp)
 void bind_runs(py::module_& m);    // learn, run (layered/learning_run.hpp, layered/stack.hpp)
 void bind_robot(py::module_& m);   // laylearn.robot: the simulated ERS-7 (src/robot/)
+void bind_joints_env(py::module_& robot);  // laylearn.robot's steps for Ers7Joints-v0
 
 // A seed argument: an int (0 to 2^64 - 1) or a laylearn.Seed.
 Seed seed_arg(const py::handle& seed);

@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
+#include "robot_objects.hpp"
 #include "core/rng.hpp"
 #include "robot/gait_file.hpp"
 #include "robot/gait_params.hpp"
@@ -16,6 +17,7 @@
 #include "robot/perception.hpp"
 #include "robot/perception_config.hpp"
 #include "robot/robot.hpp"
+#include "robot/scene_render.hpp"
 #include "robot/walk_engine.hpp"
 #include "tasks/acquisition_behaviour.hpp"
 #include "tasks/acquisition_policy.hpp"
@@ -23,9 +25,9 @@
 namespace laylearn::python {
 namespace {
 
-using Array = py::array_t<double>;
-
 JointId joint(std::size_t i) { return static_cast<JointId>(static_cast<int>(i)); }
+
+}  // namespace
 
 JointAngles angles_arg(const py::handle& v, const char* what) {
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
@@ -53,68 +55,7 @@ std::string scene_path(const std::string& scene) {
   return scene;
 }
 
-// A robot in its scene, owning the model it was loaded from.
-class PyRobot {
- public:
-  explicit PyRobot(const std::string& scene)
-      : robot_(std::make_unique<Robot>(RobotModel::load(scene_path(scene)))) {}
-  Robot& robot() { return *robot_; }
-  const Robot& robot() const { return *robot_; }
-
- private:
-  std::unique_ptr<Robot> robot_;
-};
-
-// The camera's ball detector on one robot, with its own noise stream.
-class PyCamera {
- public:
-  PyCamera(py::object robot, const PerceptionConfig& config, std::uint64_t seed)
-      : owner_(std::move(robot)), rng_(std::make_unique<Rng>(Seed(seed))) {
-    Robot& r = owner_.cast<PyRobot&>().robot();
-    if (!r.robot_model().has_ball()) throw py::value_error("the camera needs a scene with a ball");
-    perception_ = std::make_unique<BallPerception>(r, config.camera, config.ball, *rng_);
-  }
-  py::dict observe() {
-    const BallPercept p = perception_->observe(owner_.cast<PyRobot&>().robot());
-    py::dict d;
-    d["time_s"] = p.time_s;
-    d["seen"] = p.seen;
-    d["valid"] = p.valid;
-    d["frames_since_seen"] = p.frames_since_seen;
-    d["angle_deg"] = p.ball.angle_deg;
-    d["distance_mm"] = p.ball.distance_mm;
-    d["image_azimuth_deg"] = p.image_azimuth_deg;
-    d["image_elevation_deg"] = p.image_elevation_deg;
-    d["diameter_px"] = p.diameter_px;
-    d["at_image_edge"] = p.at_image_edge;
-    return d;
-  }
-  bool due() const { return perception_->due(owner_.cast<PyRobot&>().robot().time_s()); }
-  py::dict true_ball() const {
-    const BallPolar b = perception_->true_ball(owner_.cast<PyRobot&>().robot());
-    py::dict d;
-    d["angle_deg"] = b.angle_deg;
-    d["distance_mm"] = b.distance_mm;
-    return d;
-  }
-  std::string visibility() const {
-    switch (perception_->visibility(owner_.cast<PyRobot&>().robot())) {
-      case Visibility::visible: return "visible";
-      case Visibility::behind: return "behind";
-      case Visibility::outside_fov: return "outside_fov";
-      case Visibility::too_far: return "too_far";
-      case Visibility::occluded: return "occluded";
-      case Visibility::missed: return "missed";
-    }
-    return "?";
-  }
-  void reset() { perception_->reset(); }
-
- private:
-  py::object owner_;  // keeps the robot alive
-  std::unique_ptr<Rng> rng_;
-  std::unique_ptr<BallPerception> perception_;
-};
+namespace {
 
 GaitParams gait_arg(const py::object& gait) {
   if (gait.is_none()) return read_gait_file(initial_gait_path());
@@ -292,6 +233,28 @@ void bind_robot(py::module_& parent) {
       .def_property_readonly("warnings", [](const PyRobot& r) { return r.robot().warnings(); })
       .def_property_readonly("scene", [](const PyRobot& r) { return r.robot().robot_model().path(); })
       .def(
+          "render",
+          [](PyRobot& r, int width, int height, const std::string& camera, double distance_m,
+             double azimuth_deg, double elevation_deg) {
+            RenderView view;
+            view.kind = render_view_kind(camera, "camera");
+            view.distance_m = distance_m;
+            view.azimuth_deg = azimuth_deg;
+            view.elevation_deg = elevation_deg;
+            if (!(distance_m > 0) || !std::isfinite(distance_m) || !std::isfinite(azimuth_deg) ||
+                !std::isfinite(elevation_deg))
+              throw py::value_error("render: distance_m > 0, azimuth_deg and elevation_deg finite");
+            return r.render(width, height, view);
+          },
+          py::arg("width") = 480, py::arg("height") = 360, py::arg("camera") = "follow",
+          py::arg("distance_m") = 0.9, py::arg("azimuth_deg") = 150.0,
+          py::arg("elevation_deg") = -25.0,
+          "A picture of the scene as it is now: a (height, width, 3) uint8 RGB array, drawn off "
+          "screen by MuJoCo on Mesa's software OpenGL (robot/scene_render.hpp). camera='follow' "
+          "looks at the torso from distance_m, azimuth_deg relative to the heading (180 = from "
+          "behind) and elevation_deg; camera='head' is the robot's own camera (its image is "
+          "208 x 160 on the ERS-7). Changes nothing in the simulation.")
+      .def(
           "camera",
           [](py::object self, std::uint64_t seed, const py::object& perception) {
             const PerceptionConfig c = perception.is_none()
@@ -302,6 +265,8 @@ void bind_robot(py::module_& parent) {
           py::arg("seed") = 0, py::arg("perception") = py::none(),
           "The camera's ball detector on this robot (its noise drawn from `seed`), with the "
           "settings of a perception file (configs/perception.yaml) or the defaults");
+
+  bind_joints_env(m);
 
   py::class_<PyCamera>(m, "Camera", "The ball detector of a robot's camera (robot/perception.hpp)")
       .def("observe", &PyCamera::observe,

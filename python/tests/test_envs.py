@@ -3,6 +3,7 @@ the checks are written here): the spaces, the reset/step contract and its return
 determinism, render and close."""
 import importlib
 import sys
+import types
 
 import numpy as np
 import pytest
@@ -145,6 +146,9 @@ def test_ers7_joints_passes_the_checks():
         _, _, terminated, truncated, info = env.step(R.default_stance())
         assert not terminated and truncated == (k == 49)
     assert info["frames"] == 50 and info["time_s"] == pytest.approx(0.4)
+    with pytest.raises(RuntimeError, match="reset"):  # the episode is over
+        env.step(R.default_stance())
+    env.reset(seed=1)
     with pytest.raises(ValueError, match="16 joint targets"):
         env.step(np.zeros(12))
 
@@ -181,6 +185,164 @@ def test_ers7_joints_rewards_walking_and_a_captured_ball():
                 break
         assert info["captured"] == expected and terminated == expected
         assert (reward > 0.9) == expected  # 1, and the few mm the torso moved
+
+
+def test_ers7_joints_renders_rgb_arrays():
+    env = envs.Ers7JointsEnv(render_mode="rgb_array", frame_skip=4, width=160, height=120)
+    assert env.render() is None  # before reset
+    env.reset(seed=2)
+    first = env.render()
+    assert first.shape == (120, 160, 3) and first.dtype == np.uint8
+    assert env.metadata["render_fps"] == pytest.approx(31.25)
+    assert envs.Ers7JointsEnv.metadata["render_fps"] == 125  # the class's stays
+    for _ in range(10):
+        env.step(R.default_stance())
+    assert env.render().shape == first.shape
+    head = envs.Ers7JointsEnv(render_mode="rgb_array", camera="head", width=208, height=160)
+    head.reset(seed=2)
+    assert head.render().shape == (160, 208, 3)
+    with pytest.raises(ValueError, match="camera"):
+        envs.Ers7JointsEnv(render_mode="rgb_array", camera="top")
+    with pytest.raises(ValueError, match="width and height"):
+        envs.Ers7JointsEnv(render_mode="rgb_array", width=2000)
+    with pytest.raises(ValueError, match="render_mode"):
+        envs.Ers7JointsEnv(render_mode="human")
+
+
+def wave(step, n):
+    """Joint targets that move every joint a little, different per robot and step."""
+    base = R.default_stance()
+    return np.stack([base + 8 * np.sin(0.3 * step + i + np.arange(16)) for i in range(n)])
+
+
+def test_the_vector_env_steps_each_robot_as_the_env_does():
+    n, steps = 3, 30
+    vec = envs.Ers7JointsVectorEnv(num_envs=n, frame_skip=2, max_frames=400, threads=2)
+    assert vec.observation_space.shape == (n, 25) and vec.action_space.shape == (n, 16)
+    assert vec.single_action_space.shape == (16,) and vec.single_observation_space.shape == (25,)
+    np.testing.assert_array_equal(vec.action_space.low[1], R.JOINT_LOWER_DEG)
+    obs, info = vec.reset(seed=10)
+    assert obs.shape == (n, 25) and obs.dtype == np.float64 and len(info["ball"]) == n
+    got = [obs]
+    for k in range(steps):
+        o, rewards, terminated, truncated, infos = vec.step(wave(k, n))
+        assert rewards.shape == (n,) and rewards.dtype == np.float64
+        assert terminated.dtype == bool and truncated.dtype == bool
+        assert infos["frames"].shape == (n,) and infos["_frames"].all()
+        got.append((o, rewards, terminated, truncated))
+    # Robot i is Ers7JointsEnv after reset(seed=10 + i), bit for bit, and so with 1 thread.
+    for i in range(n):
+        env = envs.Ers7JointsEnv(frame_skip=2, max_frames=400)
+        o, _ = env.reset(seed=10 + i)
+        np.testing.assert_array_equal(o, got[0][i])
+        for k in range(steps):
+            o, r, term, trunc, _ = env.step(wave(k, n)[i])
+            vo, vr, vterm, vtrunc = got[k + 1]
+            np.testing.assert_array_equal(o, vo[i])
+            assert (r, term, trunc) == (vr[i], vterm[i], vtrunc[i])
+    one = envs.Ers7JointsVectorEnv(num_envs=n, frame_skip=2, max_frames=400, threads=1)
+    np.testing.assert_array_equal(one.reset(seed=10)[0], got[0])
+    for k in range(steps):
+        np.testing.assert_array_equal(one.step(wave(k, n))[0], got[k + 1][0])
+    with pytest.raises(ValueError, match=r"shape \(3, 16\)"):
+        vec.step(np.zeros((2, 16)))
+    with pytest.raises(RuntimeError, match="before reset"):
+        envs.Ers7JointsVectorEnv(num_envs=2).step(np.zeros((2, 16)))
+    with pytest.raises(ValueError, match="2 seeds"):
+        envs.Ers7JointsVectorEnv(num_envs=2).reset(seed=[1, 2, 3])
+
+
+def test_the_vector_env_resets_an_ended_robot_at_its_next_step():
+    vec = envs.Ers7JointsVectorEnv(num_envs=2, max_frames=4, render_mode="rgb_array",
+                                   width=64, height=48)
+    assert vec.metadata["autoreset_mode"] == "NextStep"
+    vec.reset(seed=[5, 6])
+    for k in range(4):
+        _, _, terminated, truncated, _ = vec.step(wave(k, 2))
+    assert list(truncated) == [True, True] and not terminated.any()
+    obs, rewards, terminated, truncated, infos = vec.step(wave(4, 2))
+    assert not rewards.any() and not terminated.any() and not truncated.any()
+    assert list(infos["frames"]) == [0, 0]
+    # The new episode's start is the single env's next unseeded reset.
+    env = envs.Ers7JointsEnv(max_frames=4)
+    env.reset(seed=5)
+    np.testing.assert_array_equal(env.reset()[0], obs[0])
+    pictures = vec.render()
+    assert len(pictures) == 2 and pictures[0].shape == (48, 64, 3)
+    vec.close()
+
+
+def fake_gymnasium():
+    """A stand-in for the gymnasium package (not in Debian 12) with the parts envs.py uses."""
+    gym = types.ModuleType("gymnasium")
+    spaces = types.ModuleType("gymnasium.spaces")
+
+    class Env:
+        metadata = {"render_modes": []}
+        render_mode = None
+        _np_random = None
+
+        @property
+        def np_random(self):
+            if self._np_random is None:
+                self._np_random = np.random.default_rng()
+            return self._np_random
+
+        def reset(self, *, seed=None, options=None):
+            if seed is not None:
+                self._np_random = np.random.default_rng(seed)
+
+    class Box:
+        def __init__(self, low, high, shape=None, dtype=np.float32):
+            self.dtype = np.dtype(dtype)
+            self.shape = tuple(shape) if shape is not None else np.shape(low)
+            self.low = np.broadcast_to(np.asarray(low, dtype=self.dtype), self.shape)
+            self.high = np.broadcast_to(np.asarray(high, dtype=self.dtype), self.shape)
+
+    gym.registry = {}
+
+    def register(id, entry_point, **kwargs):
+        assert id not in gym.registry, f"{id} registered twice"
+        gym.registry[id] = dict(entry_point=entry_point, **kwargs)
+
+    vector = types.ModuleType("gymnasium.vector")
+
+    class VectorEnv:
+        metadata = {}
+
+    vector.VectorEnv = VectorEnv
+    gym.Env, gym.register, gym.spaces, spaces.Box, gym.vector = Env, register, spaces, Box, vector
+    return gym, spaces
+
+
+def test_with_gymnasium_the_environments_are_registered_gymnasium_envs(monkeypatch):
+    gym, spaces = fake_gymnasium()
+    monkeypatch.setitem(sys.modules, "gymnasium", gym)
+    monkeypatch.setitem(sys.modules, "gymnasium.spaces", spaces)
+    fresh = importlib.reload(envs)
+    try:
+        assert fresh.Env is gym.Env and fresh.Box is spaces.Box
+        assert set(gym.registry) == set(fresh.ENVIRONMENTS) == {
+            "laylearn/Ers7Gait-v0", "laylearn/Ers7Acquisition-v0", "laylearn/Ers7Joints-v0"}
+        for id, entry in gym.registry.items():
+            module, name = entry["entry_point"].split(":")
+            cls = getattr(importlib.import_module(module), name)
+            assert cls is fresh.ENVIRONMENTS[id] and issubclass(cls, gym.Env)
+        # A one-step episode for the layers, none for the joints.
+        assert gym.registry["laylearn/Ers7Gait-v0"]["max_episode_steps"] == 1
+        assert gym.registry["laylearn/Ers7Joints-v0"]["max_episode_steps"] is None
+        # What gymnasium.make would build works on gymnasium's own Env and Box.
+        env = fresh.Ers7JointsEnv(max_frames=5)
+        assert isinstance(env, gym.Env) and isinstance(env.action_space, spaces.Box)
+        obs, _ = env.reset(seed=4)
+        again, _ = fresh.Ers7JointsEnv(max_frames=5).reset(seed=4)
+        np.testing.assert_array_equal(obs, again)
+        assert env.step(R.default_stance())[0].shape == (25,)
+        vec = fresh.Ers7JointsVectorEnv(num_envs=2, max_frames=5)
+        assert isinstance(vec, gym.vector.VectorEnv) and vec.reset(seed=1)[0].shape == (2, 25)
+    finally:
+        monkeypatch.undo()
+        importlib.reload(envs)
 
 
 def test_the_package_imports_without_gymnasium(monkeypatch):

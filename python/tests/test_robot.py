@@ -92,3 +92,39 @@ def test_the_acquisition_behaviour_runs_a_trial_on_a_robot():
     assert trial(1) == (out, attempted, captured, pose)  # the same seed, the same trial
     with pytest.raises(ValueError, match="not an acquisition parameter"):
         R.Acquisition(R.Robot(), policy={"speed": 1})
+
+
+def orange_pixels(rgb):
+    r, g, b = (rgb[..., i].astype(int) for i in range(3))
+    return (r > 150) & (g > 40) & (g < 150) & (b < 60)
+
+
+def test_pictures_of_the_scene():
+    robot = R.Robot("field")
+    robot.reset(x_mm=-1000, y_mm=0, heading_deg=0, ball=(-300, 0))
+    view = robot.render(width=208, height=160, camera="head")
+    assert view.shape == (160, 208, 3) and view.dtype == np.uint8
+    ys, xs = np.nonzero(orange_pixels(view))
+    # The ball 0.7 m ahead, on the midline, below the horizon (tests/robot/scene_render_test.cpp)
+    assert 250 < len(xs) < 1000 and abs(xs.mean() - 104) < 4 and ys.mean() > 80
+    np.testing.assert_array_equal(robot.render(width=208, height=160, camera="head"), view)
+    follow = robot.render(width=320, height=240)
+    assert follow.shape == (240, 320, 3) and orange_pixels(follow).sum() > 50
+    # Rendering leaves the simulation as it was.
+    other = R.Robot("field")
+    other.reset(x_mm=-1000, y_mm=0, heading_deg=0, ball=(-300, 0))
+    walk_a, walk_b = R.Walk(), R.Walk()
+    for walk in (walk_a, walk_b):
+        walk.command(forward=1)
+    for _ in range(20):
+        walk_a.step(robot, frames=2)
+        robot.render(width=64, height=48)
+        walk_b.step(other, frames=2)
+    np.testing.assert_array_equal(robot.joint_angles, other.joint_angles)
+    assert robot.torso_pose == other.torso_pose and robot.ball == other.ball
+    with pytest.raises(laylearn.InputError, match="follow or head"):
+        robot.render(camera="top")
+    with pytest.raises(laylearn.InputError, match="1281 x 960"):
+        robot.render(width=1281, height=960)
+    with pytest.raises(ValueError, match="distance_m"):
+        robot.render(distance_m=0)
