@@ -5,10 +5,11 @@ import sys
 import pytest
 
 
-@pytest.mark.parametrize("name", ["own_function", "custom_layer", "bandit_env", "robot_walk"])
+@pytest.mark.parametrize("name", ["own_function", "custom_layer", "two_layers", "bandit_env",
+                                  "robot_walk"])
 def test_example_runs(source, tmp_path, name):
     args = [sys.executable, str(source / "examples" / "python" / f"{name}.py")]
-    if name == "custom_layer":
+    if name in ("custom_layer", "two_layers"):
         args.append(str(tmp_path))
     p = subprocess.run(args, capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert p.returncode == 0, p.stderr
@@ -20,6 +21,12 @@ def test_example_runs(source, tmp_path, name):
         score = float(learned.split(": score ")[1].split()[0])
         assert score > -0.5, out  # within half a metre on average
         assert (tmp_path / "run" / "report.md").is_file()
+    elif name == "two_layers":
+        lines = dict(line.split(": ", 1) for line in out.splitlines() if ": " in line)
+        near, far = (float(lines[k].split("; score ")[1].split()[0]) for k in ("near", "far"))
+        assert near > -0.2 and far > -0.5, out  # metres missed on average, 50 fresh throws
+        assert (tmp_path / "stack" / "report.md").is_file()
+        assert (tmp_path / "stack" / "layers" / "far" / "iterations.jsonl").is_file()
     elif name == "bandit_env":
         assert "best of 200 episodes" in out and "noisy_quadratic" in out
     else:
