@@ -10,4 +10,6 @@ PYBIND11_MODULE(_laylearn, m) {
   laylearn::python::bind_tasks(m);
   laylearn::python::bind_runs(m);
   laylearn::python::bind_robot(m);
+  auto robot = m.attr("robot").cast<pybind11::module_>();
+  laylearn::python::bind_joints_env(robot);
 }

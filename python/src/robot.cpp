@@ -27,36 +27,6 @@ namespace {
 
 JointId joint(std::size_t i) { return static_cast<JointId>(static_cast<int>(i)); }
 
-}  // namespace
-
-JointAngles angles_arg(const py::handle& v, const char* what) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
-  if (!a || a.ndim() != 1 || a.shape(0) != static_cast<py::ssize_t>(kNumJoints)) {
-    throw py::value_error(std::string(what) + ": 16 joint angles in degrees, in the order of "
-                          "laylearn.robot.JOINTS");
-  }
-  JointAngles j;
-  for (std::size_t i = 0; i < kNumJoints; ++i) {
-    j.deg[i] = a.at(static_cast<py::ssize_t>(i));
-    if (!std::isfinite(j.deg[i])) throw py::value_error(std::string(what) + ": a non-finite angle");
-  }
-  return j;
-}
-
-Array angles_array(const JointAngles& j) {
-  Array out(static_cast<py::ssize_t>(kNumJoints));
-  for (std::size_t i = 0; i < kNumJoints; ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = j.deg[i];
-  return out;
-}
-
-std::string scene_path(const std::string& scene) {
-  if (scene == "field") return default_scene_path();
-  if (scene == "flat") return flat_scene_path();
-  return scene;
-}
-
-namespace {
-
 GaitParams gait_arg(const py::object& gait) {
   if (gait.is_none()) return read_gait_file(initial_gait_path());
   if (py::isinstance<py::dict>(gait)) return gait_from_config(config_node(gait, "gait", "policy"));
@@ -265,8 +235,6 @@ void bind_robot(py::module_& parent) {
           py::arg("seed") = 0, py::arg("perception") = py::none(),
           "The camera's ball detector on this robot (its noise drawn from `seed`), with the "
           "settings of a perception file (configs/perception.yaml) or the defaults");
-
-  bind_joints_env(m);
 
   py::class_<PyCamera>(m, "Camera", "The ball detector of a robot's camera (robot/perception.hpp)")
       .def("observe", &PyCamera::observe,

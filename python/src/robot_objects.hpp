@@ -1,5 +1,5 @@
 // The simulated robot's Python objects (python/src/robot.cpp binds them; joints_env.cpp steps
-// them for Ers7Joints-v0).
+// them for Ers7Joints-v0) and the argument conversions both use (robot_objects.cpp).
 #pragma once
 
 #include <pybind11/numpy.h>
