@@ -71,6 +71,7 @@ SceneRenderer::~SceneRenderer() {
   OSMesaMakeCurrent(r.gl, r.gl_buffer.data(), GL_UNSIGNED_BYTE, r.width, r.height);
   mjr_freeContext(&r.context);
   mjv_freeScene(&r.scene);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // released first, or Mesa keeps its framebuffer
   OSMesaDestroyContext(r.gl);
 }
 
