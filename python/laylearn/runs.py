@@ -1,7 +1,7 @@
 """Learning runs and stacks from Python, and the readers of their directories.
 
 ``learn`` and ``run`` call what the ``laylearn learn`` and ``laylearn run`` commands call
-(layered/learning_run.hpp, layered/stack.hpp), so the directories they write are the program's,
+(runs/learning_run.hpp, layered/stack.hpp), so the directories they write are the program's,
 byte for byte (docs/run-directory.md, docs/layered-learning.md).
 """
 from __future__ import annotations

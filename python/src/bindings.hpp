@@ -16,7 +16,7 @@ namespace py = pybind11;
 void bind_core(py::module_& m);    // errors, Seed, ParameterSpace, JSON/YAML readers
 void bind_learn(py::module_& m);   // learners by name (learn/registry.hpp)
 void bind_tasks(py::module_& m);   // tasks by name, Python tasks (tasks/task_registry.hpp)
-void bind_runs(py::module_& m);    // learn, run (layered/learning_run.hpp, layered/stack.hpp)
+void bind_runs(py::module_& m);    // learn, run (runs/learning_run.hpp, layered/stack.hpp)
 void bind_robot(py::module_& m);   // laylearn.robot: the simulated ERS-7 (src/robot/)
 void bind_joints_env(py::module_& robot);  // laylearn.robot's steps for Ers7Joints-v0
 

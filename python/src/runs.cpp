@@ -1,4 +1,4 @@
-// The run wrappers: what `laylearn learn` and `laylearn run` call (layered/learning_run.hpp,
+// The run wrappers: what `laylearn learn` and `laylearn run` call (runs/learning_run.hpp,
 // layered/stack.hpp, report/report.hpp), with the GIL released while they work.
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -14,8 +14,8 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "core/errors.hpp"
-#include "layered/learning_observer.hpp"
-#include "layered/learning_run.hpp"
+#include "runs/learning_observer.hpp"
+#include "runs/learning_run.hpp"
 #include "layered/stack.hpp"
 #include "python_task.hpp"
 #include "report/report.hpp"

@@ -14,4 +14,4 @@ add_executable(laylearn
   version_command.cpp
   video_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(laylearn PRIVATE laylearn_core laylearn_robot laylearn_tasks laylearn_eval laylearn_layered laylearn_report laylearn_live laylearn_reproduce CLI11::CLI11 $<BUILD_INTERFACE:laylearn_warnings>)
+target_link_libraries(laylearn PRIVATE laylearn_core laylearn_robot laylearn_tasks laylearn_eval laylearn_runs laylearn_layered laylearn_compare laylearn_report laylearn_live laylearn_reproduce CLI11::CLI11 $<BUILD_INTERFACE:laylearn_warnings>)

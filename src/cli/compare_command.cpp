@@ -8,7 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/seed_option.hpp"
 #include "cli/live_option.hpp"
-#include "layered/comparison.hpp"
+#include "compare/comparison.hpp"
 
 namespace laylearn::cli {
 

@@ -10,7 +10,7 @@
 #include "cli/seed_option.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
-#include "layered/learning_run.hpp"
+#include "runs/learning_run.hpp"
 
 namespace laylearn::cli {
 

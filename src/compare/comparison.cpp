@@ -1,4 +1,4 @@
-#include "layered/comparison.hpp"
+#include "compare/comparison.hpp"
 
 #include <fstream>
 #include <memory>
@@ -11,11 +11,11 @@
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
 #include "eval/measurement.hpp"
-#include "layered/comparison_measure.hpp"
-#include "layered/comparison_plot.hpp"
-#include "layered/comparison_report.hpp"
-#include "layered/learning_observer.hpp"
-#include "layered/learning_run.hpp"
+#include "compare/comparison_measure.hpp"
+#include "compare/comparison_plot.hpp"
+#include "compare/comparison_report.hpp"
+#include "runs/learning_observer.hpp"
+#include "runs/learning_run.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "layered/comparison_plan.hpp"
+#include "compare/comparison_plan.hpp"
 
 namespace laylearn {
 

@@ -1,4 +1,4 @@
-#include "layered/comparison_measure.hpp"
+#include "compare/comparison_measure.hpp"
 
 #include <algorithm>
 #include <fstream>

@@ -12,8 +12,8 @@
 #include "core/seed.hpp"
 #include "core/task.hpp"
 #include "eval/evaluator.hpp"
-#include "layered/comparison_stats.hpp"
-#include "layered/run_directory.hpp"
+#include "compare/comparison_stats.hpp"
+#include "runs/run_directory.hpp"
 
 namespace laylearn {
 

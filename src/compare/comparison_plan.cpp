@@ -1,4 +1,4 @@
-#include "layered/comparison_plan.hpp"
+#include "compare/comparison_plan.hpp"
 
 #include <algorithm>
 #include <memory>

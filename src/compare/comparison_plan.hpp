@@ -12,7 +12,7 @@
 
 #include "core/config_node.hpp"
 #include "eval/backend.hpp"
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 
 namespace laylearn {
 

@@ -1,4 +1,4 @@
-#include "layered/comparison_plot.hpp"
+#include "compare/comparison_plot.hpp"
 
 #include <fcntl.h>
 #include <sys/wait.h>

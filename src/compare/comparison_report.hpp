@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "layered/comparison_measure.hpp"
+#include "compare/comparison_measure.hpp"
 
 namespace laylearn {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 
 namespace laylearn {
 

@@ -18,9 +18,9 @@
 #include "eval/measurement.hpp"
 #include "tasks/task_registry.hpp"
 #include "eval/robot_pool.hpp"
-#include "layered/checkpoint.hpp"
-#include "layered/learning_observer.hpp"
-#include "layered/learning_run.hpp"
+#include "runs/checkpoint.hpp"
+#include "runs/learning_observer.hpp"
+#include "runs/learning_run.hpp"
 #include "core/sha256.hpp"
 
 namespace laylearn {

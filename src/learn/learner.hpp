@@ -1,5 +1,5 @@
 // The ask/tell interface every learner implements. Budget, logs, checkpoints and trial
-// accounting live once around it (layered/learning_run.hpp), not inside each learner.
+// accounting live once around it (runs/learning_run.hpp), not inside each learner.
 #pragma once
 
 #include <nlohmann/json.hpp>

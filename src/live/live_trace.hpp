@@ -12,7 +12,7 @@
 #include <string>
 
 #include "core/parameter_space.hpp"
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 #include "report/live_page.hpp"
 
 namespace laylearn {

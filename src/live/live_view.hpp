@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "layered/learning_observer.hpp"
+#include "runs/learning_observer.hpp"
 #include "report/live_page.hpp"
 
 namespace laylearn {

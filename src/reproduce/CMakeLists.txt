@@ -6,5 +6,5 @@ add_library(laylearn_reproduce
   plan.cpp
   reproduction.cpp)
 target_link_libraries(laylearn_reproduce
-  PUBLIC laylearn_core laylearn_layered laylearn_report laylearn_eval laylearn_tasks
+  PUBLIC laylearn_core laylearn_runs laylearn_layered laylearn_compare laylearn_report laylearn_eval laylearn_tasks
   PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)

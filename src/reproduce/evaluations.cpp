@@ -9,7 +9,7 @@
 #include "core/jsonl_log.hpp"
 #include "core/stop_request.hpp"
 #include "eval/measurement.hpp"
-#include "layered/progress_estimate.hpp"
+#include "runs/progress_estimate.hpp"
 #include "tasks/acquisition_summary.hpp"
 
 namespace laylearn {

@@ -20,7 +20,7 @@
 #include "core/task.hpp"
 #include "eval/backend.hpp"
 #include "eval/evaluator.hpp"
-#include "layered/comparison_measure.hpp"
+#include "compare/comparison_measure.hpp"
 #include "reproduce/plan.hpp"
 
 namespace laylearn {

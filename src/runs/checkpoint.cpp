@@ -1,4 +1,4 @@
-#include "layered/checkpoint.hpp"
+#include "runs/checkpoint.hpp"
 
 #include <fstream>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "core/parameter_space.hpp"
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 
 namespace laylearn {
 

@@ -1,4 +1,4 @@
-#include "layered/learning_run.hpp"
+#include "runs/learning_run.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,12 +17,12 @@
 #include "eval/backend.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/robot_pool.hpp"
-#include "layered/checkpoint.hpp"
+#include "runs/checkpoint.hpp"
 #include "core/jsonl_log.hpp"
-#include "layered/learn_config.hpp"
-#include "layered/learning_observer.hpp"
-#include "layered/progress_estimate.hpp"
-#include "layered/run_directory.hpp"
+#include "runs/learn_config.hpp"
+#include "runs/learning_observer.hpp"
+#include "runs/progress_estimate.hpp"
+#include "runs/run_directory.hpp"
 #include "core/sha256.hpp"
 #include "learn/registry.hpp"
 #include "tasks/task_registry.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "eval/backend.hpp"
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 
 namespace laylearn {
 

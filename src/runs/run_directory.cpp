@@ -1,4 +1,4 @@
-#include "layered/run_directory.hpp"
+#include "runs/run_directory.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -12,8 +12,8 @@
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
 #include "core/jsonl_log.hpp"
-#include "layered/learn_config.hpp"
-#include "layered/run_logs.hpp"
+#include "runs/learn_config.hpp"
+#include "runs/run_logs.hpp"
 #include "core/sha256.hpp"
 
 namespace laylearn {

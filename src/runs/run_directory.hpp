@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "layered/checkpoint.hpp"
+#include "runs/checkpoint.hpp"
 #include "learn/learner.hpp"
 
 namespace laylearn {

@@ -1,4 +1,4 @@
-#include "layered/run_logs.hpp"
+#include "runs/run_logs.hpp"
 
 #include <cmath>
 #include <limits>

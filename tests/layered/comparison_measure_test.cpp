@@ -1,4 +1,4 @@
-#include "layered/comparison_measure.hpp"
+#include "compare/comparison_measure.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/policy_file.hpp"
-#include "layered/learning_run.hpp"
+#include "runs/learning_run.hpp"
 #include "run_fixture.hpp"
 #include "tasks/benchmark_tasks.hpp"
 

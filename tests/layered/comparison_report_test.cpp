@@ -1,4 +1,4 @@
-#include "layered/comparison_report.hpp"
+#include "compare/comparison_report.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "layered/comparison_stats.hpp"
+#include "compare/comparison_stats.hpp"
 
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@
 #include "core/policy_file.hpp"
 #include "eval/robot_protocol.hpp"
 #include "layered/experiment.hpp"
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 #include "run_fixture.hpp"
 
 namespace laylearn {

@@ -1,4 +1,4 @@
-#include "layered/learning_run.hpp"
+#include "runs/learning_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/rng.hpp"
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 #include "learn/policy_gradient.hpp"
 #include "run_fixture.hpp"
 #include "tasks/benchmark_tasks.hpp"

@@ -1,4 +1,4 @@
-#include "layered/progress_estimate.hpp"
+#include "runs/progress_estimate.hpp"
 
 #include <gtest/gtest.h>
 

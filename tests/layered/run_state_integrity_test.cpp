@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "layered/learning_run.hpp"
+#include "runs/learning_run.hpp"
 #include "core/sha256.hpp"
 #include "run_fixture.hpp"
 

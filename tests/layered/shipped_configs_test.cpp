@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "layered/comparison_plan.hpp"
+#include "compare/comparison_plan.hpp"
 #include "layered/experiment.hpp"
-#include "layered/learn_config.hpp"
+#include "runs/learn_config.hpp"
 #include "learn/registry.hpp"
 #include "tasks/task_registry.hpp"
 

@@ -12,8 +12,8 @@
 #include "../layered/run_fixture.hpp"
 #include "core/errors.hpp"
 #include "core/policy_file.hpp"
-#include "layered/learn_config.hpp"
-#include "layered/learning_run.hpp"
+#include "runs/learn_config.hpp"
+#include "runs/learning_run.hpp"
 
 namespace laylearn {
 namespace {
