@@ -7,9 +7,9 @@
 
 #include "core/config_node.hpp"
 #include "core/rng.hpp"
-#include "learn/learner.hpp"
-#include "learn/learner_state.hpp"  // the helpers the shipped learners save their state with
+#include "learn/learner_state.hpp"     // the helpers the shipped learners save their state with
 #include "learn/registry.hpp"
+#include "learn/stateful_learner.hpp"  // state() and restore() around the learner's own fields
 
 namespace example {
 namespace {
@@ -19,7 +19,7 @@ using laylearn::Evaluated;
 using laylearn::ParameterSpace;
 using laylearn::Policy;
 
-class OnePlusOne final : public laylearn::Learner {
+class OnePlusOne final : public laylearn::StatefulLearner<OnePlusOne> {
  public:
   // `step`: the first mutation's standard deviation, in each parameter's increments.
   OnePlusOne(const ParameterSpace& space, double step, laylearn::Seed seed)
@@ -45,17 +45,18 @@ class OnePlusOne final : public laylearn::Learner {
   Policy recommend() const override { return parent_; }
   nlohmann::json settings() const override { return {{"step", step0_}}; }
 
-  nlohmann::json state() const override {
-    nlohmann::json s = laylearn::state_header(name(), settings(), space_);
-    s["rng"] = rng_.save();
-    s["step"] = step_;
-    s["parent"] = laylearn::vector_to_json(parent_);
-    s["child"] = laylearn::vector_to_json(child_.size() ? child_ : parent_);
-    return s;
+ private:
+  // StatefulLearner's state() writes the header (learner, settings, space) and these fields;
+  // its restore() checks the header, calls restore_fields, and undoes it if that throws.
+  friend class laylearn::StatefulLearner<OnePlusOne>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const {
+    return {{"rng", rng_.save()},
+            {"step", step_},
+            {"parent", laylearn::vector_to_json(parent_)},
+            {"child", laylearn::vector_to_json(child_.size() ? child_ : parent_)}};
   }
-
-  void restore(const nlohmann::json& s) override {
-    laylearn::check_state_header(s, name(), settings(), space_);
+  void restore_fields(const nlohmann::json& s) {
     const auto n = static_cast<Eigen::Index>(space_.size());
     laylearn::Rng rng = laylearn::rng_from_state(s);
     const auto step = laylearn::state_field<double>(s, "step");
@@ -68,7 +69,6 @@ class OnePlusOne final : public laylearn::Learner {
     child_ = child;
   }
 
- private:
   ParameterSpace space_;
   double step0_, step_;
   laylearn::Rng rng_;

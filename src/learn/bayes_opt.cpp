@@ -244,8 +244,8 @@ nlohmann::json BayesOpt::settings() const {
           {"candidates", settings_.candidates}};
 }
 
-nlohmann::json BayesOpt::state() const {
-  nlohmann::json s = state_header(name(), settings(), space_);
+nlohmann::json BayesOpt::state_fields() const {
+  nlohmann::json s;
   s["rng"] = rng_.save();
   s["design"] = policies_to_json(design_);
   s["xs"] = policies_to_json(xs_);
@@ -258,43 +258,33 @@ nlohmann::json BayesOpt::state() const {
   return s;
 }
 
-void BayesOpt::restore(const nlohmann::json& s) {
-  check_state_header(s, name(), settings(), space_);
-  // On any failure the copy is put back: a refused state leaves the learner as it was.
-  const auto backup = *this;
-  try {
-    const auto n = static_cast<Eigen::Index>(space_.size());
-    Rng rng = rng_from_state(s);
-    auto design = policies_from_json(state_at(s, "design"), n, "design");
-    auto xs = policies_from_json(state_at(s, "xs"), n, "xs");
-    auto ys = state_field<std::vector<double>>(s, "ys");
-    auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
-    const Eigen::VectorXd h = vector_from_json(state_at(s, "hyper"), 3, "hyper");
-    Policy recommended = vector_from_json(state_at(s, "recommended"), n, "recommended");
-    const bool has_hyper = state_field<bool>(s, "has_hyper");
-    if (xs.size() != ys.size() || (has_hyper && xs.empty()) || !(h[0] > 0) || !(h[1] > 0) ||
-        h[2] < 0) {
-      throw std::invalid_argument("learner state: bayes_opt state is inconsistent");
-    }
-    rng_ = rng;
-    design_ = std::move(design);
-    xs_ = std::move(xs);
-    ys_ = std::move(ys);
-    pending_design_ = state_field<std::size_t>(s, "pending_design");
-    if (pending_design_ > pending.size()) {
-      throw std::invalid_argument("learner state: bayes_opt pending_design exceeds the batch");
-    }
-    pending_ = std::move(pending);
-    hyper_ = {h[0], h[1], h[2]};
-    has_hyper_ = has_hyper;
-    recommended_ = recommended;
-  } catch (const nlohmann::json::exception& e) {
-    *this = backup;
-    throw std::invalid_argument(std::string("learner state: ") + e.what());
-  } catch (...) {
-    *this = backup;
-    throw;
+void BayesOpt::restore_fields(const nlohmann::json& s) {
+  // Read and checked, then assigned; a throw midway is undone by StatefulLearner::restore.
+  const auto n = static_cast<Eigen::Index>(space_.size());
+  Rng rng = rng_from_state(s);
+  auto design = policies_from_json(state_at(s, "design"), n, "design");
+  auto xs = policies_from_json(state_at(s, "xs"), n, "xs");
+  auto ys = state_field<std::vector<double>>(s, "ys");
+  auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
+  const Eigen::VectorXd h = vector_from_json(state_at(s, "hyper"), 3, "hyper");
+  Policy recommended = vector_from_json(state_at(s, "recommended"), n, "recommended");
+  const bool has_hyper = state_field<bool>(s, "has_hyper");
+  if (xs.size() != ys.size() || (has_hyper && xs.empty()) || !(h[0] > 0) || !(h[1] > 0) ||
+      h[2] < 0) {
+    throw std::invalid_argument("learner state: bayes_opt state is inconsistent");
   }
+  rng_ = rng;
+  design_ = std::move(design);
+  xs_ = std::move(xs);
+  ys_ = std::move(ys);
+  pending_design_ = state_field<std::size_t>(s, "pending_design");
+  if (pending_design_ > pending.size()) {
+    throw std::invalid_argument("learner state: bayes_opt pending_design exceeds the batch");
+  }
+  pending_ = std::move(pending);
+  hyper_ = {h[0], h[1], h[2]};
+  has_hyper_ = has_hyper;
+  recommended_ = recommended;
 }
 
 std::unique_ptr<Learner> make_bayes_opt(const ConfigNode& node, const ParameterSpace& space,

@@ -13,7 +13,7 @@
 #include "core/rng.hpp"
 #include "core/seed.hpp"
 #include "learn/gaussian_process.hpp"
-#include "learn/learner.hpp"
+#include "learn/stateful_learner.hpp"
 
 namespace laylearn {
 
@@ -28,7 +28,7 @@ struct BayesOptSettings {
   int candidates = 1000;           // random candidates per acquisition maximisation
 };
 
-class BayesOpt final : public Learner {
+class BayesOpt final : public StatefulLearner<BayesOpt> {
  public:
   BayesOpt(const ParameterSpace& space, BayesOptSettings settings, Seed seed);
 
@@ -37,12 +37,14 @@ class BayesOpt final : public Learner {
   void tell(std::span<const Evaluated> batch) override;
   Policy recommend() const override { return recommended_; }
   nlohmann::json settings() const override;
-  nlohmann::json state() const override;
-  void restore(const nlohmann::json& state) override;
 
   const GpHyper& hyper() const { return hyper_; }
 
  private:
+  friend class StatefulLearner<BayesOpt>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const;
+  void restore_fields(const nlohmann::json& s);
   Eigen::VectorXd to_unit(const Policy& p) const;
   Policy from_unit(const Eigen::VectorXd& u) const;
   std::vector<std::size_t> gp_points() const;  // which observations the GP uses

@@ -117,8 +117,8 @@ nlohmann::json Cmaes::settings() const {
           {"sigma0", settings_.sigma0}};
 }
 
-nlohmann::json Cmaes::state() const {
-  nlohmann::json s = state_header(name(), settings(), space_);
+nlohmann::json Cmaes::state_fields() const {
+  nlohmann::json s;
   s["rng"] = rng_.save();
   s["mean"] = vector_to_json(mean_);
   s["sigma"] = sigma_;
@@ -132,41 +132,31 @@ nlohmann::json Cmaes::state() const {
   return s;
 }
 
-void Cmaes::restore(const nlohmann::json& s) {
-  check_state_header(s, name(), settings(), space_);
-  // On any failure the copy is put back: a refused state leaves the learner as it was.
-  const auto backup = *this;
-  try {
-    Rng rng = rng_from_state(s);
-    Eigen::VectorXd mean = vector_from_json(state_at(s, "mean"), n_, "mean");
-    Eigen::VectorXd ps = vector_from_json(state_at(s, "ps"), n_, "ps");
-    Eigen::VectorXd pc = vector_from_json(state_at(s, "pc"), n_, "pc");
-    Eigen::MatrixXd c = matrix_from_json(state_at(s, "c"), n_, n_, "c");
-    Eigen::MatrixXd b = matrix_from_json(state_at(s, "b"), n_, n_, "b");
-    Eigen::VectorXd d = vector_from_json(state_at(s, "d"), n_, "d");
-    auto pending = policies_from_json(state_at(s, "pending"), n_, "pending");
-    const double sigma = state_field<double>(s, "sigma");
-    if (!(sigma > 0) || !(d.minCoeff() > 0) ||
-        (!pending.empty() && static_cast<int>(pending.size()) != lambda_)) {
-      throw std::invalid_argument("learner state: cmaes state is inconsistent");
-    }
-    rng_ = rng;
-    mean_ = mean;
-    ps_ = ps;
-    pc_ = pc;
-    c_ = c;
-    b_ = b;
-    d_ = d;
-    sigma_ = sigma;
-    generation_ = state_field<int>(s, "generation");
-    pending_ = std::move(pending);
-  } catch (const nlohmann::json::exception& e) {
-    *this = backup;
-    throw std::invalid_argument(std::string("learner state: ") + e.what());
-  } catch (...) {
-    *this = backup;
-    throw;
+void Cmaes::restore_fields(const nlohmann::json& s) {
+  // Read and checked, then assigned; a throw midway is undone by StatefulLearner::restore.
+  Rng rng = rng_from_state(s);
+  Eigen::VectorXd mean = vector_from_json(state_at(s, "mean"), n_, "mean");
+  Eigen::VectorXd ps = vector_from_json(state_at(s, "ps"), n_, "ps");
+  Eigen::VectorXd pc = vector_from_json(state_at(s, "pc"), n_, "pc");
+  Eigen::MatrixXd c = matrix_from_json(state_at(s, "c"), n_, n_, "c");
+  Eigen::MatrixXd b = matrix_from_json(state_at(s, "b"), n_, n_, "b");
+  Eigen::VectorXd d = vector_from_json(state_at(s, "d"), n_, "d");
+  auto pending = policies_from_json(state_at(s, "pending"), n_, "pending");
+  const double sigma = state_field<double>(s, "sigma");
+  if (!(sigma > 0) || !(d.minCoeff() > 0) ||
+      (!pending.empty() && static_cast<int>(pending.size()) != lambda_)) {
+    throw std::invalid_argument("learner state: cmaes state is inconsistent");
   }
+  rng_ = rng;
+  mean_ = mean;
+  ps_ = ps;
+  pc_ = pc;
+  c_ = c;
+  b_ = b;
+  d_ = d;
+  sigma_ = sigma;
+  generation_ = state_field<int>(s, "generation");
+  pending_ = std::move(pending);
 }
 
 std::unique_ptr<Learner> make_cmaes(const ConfigNode& node, const ParameterSpace& space,

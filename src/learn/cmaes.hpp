@@ -17,7 +17,7 @@
 #include "core/config_node.hpp"
 #include "core/rng.hpp"
 #include "core/seed.hpp"
-#include "learn/learner.hpp"
+#include "learn/stateful_learner.hpp"
 
 namespace laylearn {
 
@@ -26,7 +26,7 @@ struct CmaesSettings {
   double sigma0 = 1.0;             // initial step size, in increments
 };
 
-class Cmaes final : public Learner {
+class Cmaes final : public StatefulLearner<Cmaes> {
  public:
   Cmaes(const ParameterSpace& space, CmaesSettings settings, Seed seed);
 
@@ -35,13 +35,15 @@ class Cmaes final : public Learner {
   void tell(std::span<const Evaluated> batch) override;
   Policy recommend() const override { return to_policy(mean_); }  // the mean, not a sample
   nlohmann::json settings() const override;
-  nlohmann::json state() const override;
-  void restore(const nlohmann::json& state) override;
 
   double sigma() const { return sigma_; }  // in increments
   int generation() const { return generation_; }
 
  private:
+  friend class StatefulLearner<Cmaes>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const;
+  void restore_fields(const nlohmann::json& s);
   Policy to_policy(const Eigen::VectorXd& genotype) const;  // mirror into the bounds, scale back
   void decompose();
 

@@ -106,8 +106,8 @@ nlohmann::json Genetic::settings() const {
           {"initial_spread", settings_.initial_spread}};
 }
 
-nlohmann::json Genetic::state() const {
-  nlohmann::json s = state_header(name(), settings(), space_);
+nlohmann::json Genetic::state_fields() const {
+  nlohmann::json s;
   s["rng"] = rng_.save();
   s["population"] = policies_to_json(population_);
   s["roles"] = roles_;
@@ -116,32 +116,22 @@ nlohmann::json Genetic::state() const {
   return s;
 }
 
-void Genetic::restore(const nlohmann::json& s) {
-  check_state_header(s, name(), settings(), space_);
-  // On any failure the copy is put back: a refused state leaves the learner as it was.
-  const auto backup = *this;
-  try {
-    const auto n = static_cast<Eigen::Index>(space_.size());
-    Rng rng = rng_from_state(s);
-    auto population = policies_from_json(state_at(s, "population"), n, "population");
-    auto roles = state_field<std::vector<std::string>>(s, "roles");
-    if (static_cast<int>(population.size()) != settings_.policies_per_iteration ||
-        roles.size() != population.size()) {
-      throw std::invalid_argument("learner state: genetic population of the wrong size");
-    }
-    Policy best = vector_from_json(state_at(s, "best"), n, "best");
-    rng_ = rng;
-    population_ = std::move(population);
-    roles_ = std::move(roles);
-    best_ = best;
-    asked_ = state_field<bool>(s, "asked");
-  } catch (const nlohmann::json::exception& e) {
-    *this = backup;
-    throw std::invalid_argument(std::string("learner state: ") + e.what());
-  } catch (...) {
-    *this = backup;
-    throw;
+void Genetic::restore_fields(const nlohmann::json& s) {
+  // Read and checked, then assigned; a throw midway is undone by StatefulLearner::restore.
+  const auto n = static_cast<Eigen::Index>(space_.size());
+  Rng rng = rng_from_state(s);
+  auto population = policies_from_json(state_at(s, "population"), n, "population");
+  auto roles = state_field<std::vector<std::string>>(s, "roles");
+  if (static_cast<int>(population.size()) != settings_.policies_per_iteration ||
+      roles.size() != population.size()) {
+    throw std::invalid_argument("learner state: genetic population of the wrong size");
   }
+  Policy best = vector_from_json(state_at(s, "best"), n, "best");
+  rng_ = rng;
+  population_ = std::move(population);
+  roles_ = std::move(roles);
+  best_ = best;
+  asked_ = state_field<bool>(s, "asked");
 }
 
 std::unique_ptr<Learner> make_genetic(const ConfigNode& node, const ParameterSpace& space,

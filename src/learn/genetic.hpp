@@ -7,7 +7,7 @@
 #include "core/config_node.hpp"
 #include "core/rng.hpp"
 #include "core/seed.hpp"
-#include "learn/learner.hpp"
+#include "learn/stateful_learner.hpp"
 
 namespace laylearn {
 
@@ -23,7 +23,7 @@ struct GeneticSettings {
   double initial_spread = 1.0;  // first generation: initial policy plus N(0, (spread*eps)^2)
 };
 
-class Genetic final : public Learner {
+class Genetic final : public StatefulLearner<Genetic> {
  public:
   Genetic(const ParameterSpace& space, GeneticSettings settings, Seed seed);
 
@@ -32,10 +32,12 @@ class Genetic final : public Learner {
   void tell(std::span<const Evaluated> batch) override;
   Policy recommend() const override { return best_; }
   nlohmann::json settings() const override;
-  nlohmann::json state() const override;
-  void restore(const nlohmann::json& state) override;
 
  private:
+  friend class StatefulLearner<Genetic>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const;
+  void restore_fields(const nlohmann::json& s);
   std::size_t tournament(const std::vector<double>& scores);
   Policy mutate(Policy p);
 

@@ -47,33 +47,23 @@ nlohmann::json HillClimb::settings() const {
   return {{"policies_per_iteration", settings_.policies_per_iteration}, {"step", settings_.step}};
 }
 
-nlohmann::json HillClimb::state() const {
-  nlohmann::json s = state_header(name(), settings(), space_);
+nlohmann::json HillClimb::state_fields() const {
+  nlohmann::json s;
   s["rng"] = rng_.save();
   s["current"] = vector_to_json(current_);
   s["pending"] = policies_to_json(pending_);
   return s;
 }
 
-void HillClimb::restore(const nlohmann::json& s) {
-  check_state_header(s, name(), settings(), space_);
-  // On any failure the copy is put back: a refused state leaves the learner as it was.
-  const auto backup = *this;
-  try {
-    const auto n = static_cast<Eigen::Index>(space_.size());
-    Rng rng = rng_from_state(s);
-    Policy current = vector_from_json(state_at(s, "current"), n, "current");
-    auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
-    rng_ = rng;
-    current_ = current;
-    pending_ = std::move(pending);
-  } catch (const nlohmann::json::exception& e) {
-    *this = backup;
-    throw std::invalid_argument(std::string("learner state: ") + e.what());
-  } catch (...) {
-    *this = backup;
-    throw;
-  }
+void HillClimb::restore_fields(const nlohmann::json& s) {
+  // Read and checked, then assigned; a throw midway is undone by StatefulLearner::restore.
+  const auto n = static_cast<Eigen::Index>(space_.size());
+  Rng rng = rng_from_state(s);
+  Policy current = vector_from_json(state_at(s, "current"), n, "current");
+  auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
+  rng_ = rng;
+  current_ = current;
+  pending_ = std::move(pending);
 }
 
 std::unique_ptr<Learner> make_hill_climb(const ConfigNode& node, const ParameterSpace& space,

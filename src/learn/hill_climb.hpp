@@ -8,7 +8,7 @@
 #include "core/config_node.hpp"
 #include "core/rng.hpp"
 #include "core/seed.hpp"
-#include "learn/learner.hpp"
+#include "learn/stateful_learner.hpp"
 
 namespace laylearn {
 
@@ -18,7 +18,7 @@ struct HillClimbSettings {
   double step = 1.0;
 };
 
-class HillClimb final : public Learner {
+class HillClimb final : public StatefulLearner<HillClimb> {
  public:
   HillClimb(const ParameterSpace& space, HillClimbSettings settings, Seed seed);
 
@@ -27,10 +27,12 @@ class HillClimb final : public Learner {
   void tell(std::span<const Evaluated> batch) override;
   Policy recommend() const override { return current_; }
   nlohmann::json settings() const override;
-  nlohmann::json state() const override;
-  void restore(const nlohmann::json& state) override;
 
  private:
+  friend class StatefulLearner<HillClimb>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const;
+  void restore_fields(const nlohmann::json& s);
   ParameterSpace space_;
   HillClimbSettings settings_;
   Rng rng_;

@@ -236,8 +236,8 @@ nlohmann::json NelderMead::settings() const {
           {"shrink", settings_.shrink}};
 }
 
-nlohmann::json NelderMead::state() const {
-  nlohmann::json s = state_header(name(), settings(), space_);
+nlohmann::json NelderMead::state_fields() const {
+  nlohmann::json s;
   s["vertices"] = policies_to_json(vertices_);
   s["sums"] = sums_;
   s["counts"] = counts_;
@@ -254,45 +254,35 @@ nlohmann::json NelderMead::state() const {
   return s;
 }
 
-void NelderMead::restore(const nlohmann::json& s) {
-  check_state_header(s, name(), settings(), space_);
-  // On any failure the copy is put back: a refused state leaves the learner as it was.
-  const auto backup = *this;
-  try {
-    const auto n = static_cast<Eigen::Index>(space_.size());
-    const std::size_t nv = space_.size() + 1;
-    auto vertices = policies_from_json(state_at(s, "vertices"), n, "vertices");
-    auto sums = state_field<std::vector<double>>(s, "sums");
-    auto counts = state_field<std::vector<int>>(s, "counts");
-    const int phase = state_field<int>(s, "phase");
-    const auto worst = state_field<std::size_t>(s, "worst");
-    auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
-    auto pv = state_field<std::vector<long>>(s, "pending_vertices");
-    auto rebuild = state_field<std::vector<std::size_t>>(s, "rebuild");
-    bool ok = vertices.size() == nv && sums.size() == nv && counts.size() == nv && phase >= 0 &&
-              phase <= 5 && worst < nv && pv.size() == pending.size();
-    for (long v : pv) ok = ok && v >= -1 && v < static_cast<long>(nv);
-    for (auto v : rebuild) ok = ok && v < nv;
-    if (!ok) throw std::invalid_argument("learner state: nelder_mead state is inconsistent");
-    vertices_ = std::move(vertices);
-    sums_ = std::move(sums);
-    counts_ = std::move(counts);
-    phase_ = static_cast<Phase>(phase);
-    worst_ = worst;
-    centroid_ = vector_from_json(state_at(s, "centroid"), n, "centroid");
-    reflected_ = vector_from_json(state_at(s, "reflected"), n, "reflected");
-    reflected_score_ = state_field<double>(s, "reflected_score");
-    pending_ = std::move(pending);
-    pending_vertices_.clear();
-    for (long v : pv) pending_vertices_.push_back(v < 0 ? kNone : static_cast<std::size_t>(v));
-    rebuild_ = std::move(rebuild);
-  } catch (const nlohmann::json::exception& e) {
-    *this = backup;
-    throw std::invalid_argument(std::string("learner state: ") + e.what());
-  } catch (...) {
-    *this = backup;
-    throw;
-  }
+void NelderMead::restore_fields(const nlohmann::json& s) {
+  // Read and checked, then assigned; a throw midway is undone by StatefulLearner::restore.
+  const auto n = static_cast<Eigen::Index>(space_.size());
+  const std::size_t nv = space_.size() + 1;
+  auto vertices = policies_from_json(state_at(s, "vertices"), n, "vertices");
+  auto sums = state_field<std::vector<double>>(s, "sums");
+  auto counts = state_field<std::vector<int>>(s, "counts");
+  const int phase = state_field<int>(s, "phase");
+  const auto worst = state_field<std::size_t>(s, "worst");
+  auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
+  auto pv = state_field<std::vector<long>>(s, "pending_vertices");
+  auto rebuild = state_field<std::vector<std::size_t>>(s, "rebuild");
+  bool ok = vertices.size() == nv && sums.size() == nv && counts.size() == nv && phase >= 0 &&
+            phase <= 5 && worst < nv && pv.size() == pending.size();
+  for (long v : pv) ok = ok && v >= -1 && v < static_cast<long>(nv);
+  for (auto v : rebuild) ok = ok && v < nv;
+  if (!ok) throw std::invalid_argument("learner state: nelder_mead state is inconsistent");
+  vertices_ = std::move(vertices);
+  sums_ = std::move(sums);
+  counts_ = std::move(counts);
+  phase_ = static_cast<Phase>(phase);
+  worst_ = worst;
+  centroid_ = vector_from_json(state_at(s, "centroid"), n, "centroid");
+  reflected_ = vector_from_json(state_at(s, "reflected"), n, "reflected");
+  reflected_score_ = state_field<double>(s, "reflected_score");
+  pending_ = std::move(pending);
+  pending_vertices_.clear();
+  for (long v : pv) pending_vertices_.push_back(v < 0 ? kNone : static_cast<std::size_t>(v));
+  rebuild_ = std::move(rebuild);
 }
 
 std::unique_ptr<Learner> make_nelder_mead(const ConfigNode& node, const ParameterSpace& space,

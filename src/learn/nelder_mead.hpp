@@ -11,7 +11,7 @@
 
 #include "core/config_node.hpp"
 #include "core/seed.hpp"
-#include "learn/learner.hpp"
+#include "learn/stateful_learner.hpp"
 
 namespace laylearn {
 
@@ -24,7 +24,7 @@ struct NelderMeadSettings {
   double reflection = 1.0, expansion = 2.0, contraction = 0.5, shrink = 0.5;
 };
 
-class NelderMead final : public Learner {
+class NelderMead final : public StatefulLearner<NelderMead> {
  public:
   NelderMead(const ParameterSpace& space, NelderMeadSettings settings, Seed seed);
 
@@ -33,10 +33,12 @@ class NelderMead final : public Learner {
   void tell(std::span<const Evaluated> batch) override;
   Policy recommend() const override;
   nlohmann::json settings() const override;
-  nlohmann::json state() const override;
-  void restore(const nlohmann::json& state) override;
 
  private:
+  friend class StatefulLearner<NelderMead>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const;
+  void restore_fields(const nlohmann::json& s);
   enum class Phase { start, reflect, expand, contract_out, contract_in, rebuild };
   double value(std::size_t v) const { return sums_[v] / counts_[v]; }
   std::vector<std::size_t> ranking() const;  // vertex indices, best first

@@ -128,42 +128,34 @@ nlohmann::json PolicyGradient::settings() const {
           {"step_convention", to_string(settings_.step_convention)}};
 }
 
-nlohmann::json PolicyGradient::state() const {
+nlohmann::json PolicyGradient::state_fields() const {
   nlohmann::json pending = nlohmann::json::array();
   for (const Signs& s : pending_) pending.push_back(std::vector<int>(s.begin(), s.end()));
   return {{"base", space_.to_json(base_)}, {"rng", rng_.save()}, {"pending", pending}};
 }
 
-void PolicyGradient::restore(const nlohmann::json& state) {
-  try {
-    if (!state.is_object() || state.size() != 3)
-      throw std::invalid_argument("not a policy gradient state");
-    Policy base = space_.from_json(state.at("base"), "learner state");
-    Rng rng = rng_;
-    rng.load(state.at("rng").get<std::string>());
-    std::vector<Signs> pending;
-    for (const auto& list : state.at("pending")) {
-      const auto v = list.get<std::vector<int>>();
-      if (v.size() != space_.size()) throw std::invalid_argument("pending signs of the wrong size");
-      Signs s(static_cast<Eigen::Index>(v.size()));
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        if (v[i] < -1 || v[i] > 1) throw std::invalid_argument("a pending sign not in {-1, 0, 1}");
-        s[static_cast<Eigen::Index>(i)] = v[i];
-      }
-      pending.push_back(s);
+void PolicyGradient::restore_fields(const nlohmann::json& state) {
+  if (!state.is_object()) throw std::invalid_argument("policy gradient state: not an object");
+  Policy base = space_.from_json(state_at(state, "base"), "learner state");
+  Rng rng = rng_from_state(state);
+  std::vector<Signs> pending;
+  for (const auto& list : state_at(state, "pending")) {
+    const auto v = list.get<std::vector<int>>();
+    if (v.size() != space_.size()) throw std::invalid_argument("pending signs of the wrong size");
+    Signs s(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i] < -1 || v[i] > 1) throw std::invalid_argument("a pending sign not in {-1, 0, 1}");
+      s[static_cast<Eigen::Index>(i)] = v[i];
     }
-    if (!pending.empty() &&
-        pending.size() != static_cast<std::size_t>(settings_.policies_per_iteration)) {
-      throw std::invalid_argument("pending batch of the wrong size");
-    }
-    base_ = base;
-    rng_ = rng;
-    pending_ = std::move(pending);
-  } catch (const std::invalid_argument&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(std::string("policy gradient state: ") + e.what());
+    pending.push_back(s);
   }
+  if (!pending.empty() &&
+      pending.size() != static_cast<std::size_t>(settings_.policies_per_iteration)) {
+    throw std::invalid_argument("pending batch of the wrong size");
+  }
+  base_ = base;
+  rng_ = rng;
+  pending_ = std::move(pending);
 }
 
 }  // namespace laylearn

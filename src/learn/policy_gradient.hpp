@@ -12,7 +12,7 @@
 #include "core/parameter_space.hpp"
 #include "core/rng.hpp"
 #include "core/seed.hpp"
-#include "learn/learner.hpp"
+#include "learn/stateful_learner.hpp"
 
 namespace laylearn {
 
@@ -42,7 +42,7 @@ Policy policy_gradient_step(const ParameterSpace& space, const Policy& base,
                             const Eigen::VectorXd& adjustment,
                             const PolicyGradientSettings& settings);
 
-class PolicyGradient final : public Learner {
+class PolicyGradient final : public StatefulLearner<PolicyGradient> {
  public:
   // Throws std::invalid_argument on settings the algorithm cannot work with.
   PolicyGradient(ParameterSpace space, PolicyGradientSettings settings, Seed seed);
@@ -52,10 +52,14 @@ class PolicyGradient final : public Learner {
   void tell(std::span<const Evaluated> batch) override;
   Policy recommend() const override { return base_; }
   nlohmann::json settings() const override;
-  nlohmann::json state() const override;
-  void restore(const nlohmann::json& state) override;
 
  private:
+  // Checkpoints written before 2026-12-23 hold the policy gradient's fields without the header.
+  static constexpr bool kHeaderlessStatesAccepted = true;
+  friend class StatefulLearner<PolicyGradient>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const;
+  void restore_fields(const nlohmann::json& s);
   Candidate candidate(const Signs& s) const;
 
   ParameterSpace space_;

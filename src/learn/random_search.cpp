@@ -55,8 +55,8 @@ nlohmann::json RandomSearch::settings() const {
           {"reevaluate_best", settings_.reevaluate_best}};
 }
 
-nlohmann::json RandomSearch::state() const {
-  nlohmann::json s = state_header(name(), settings(), space_);
+nlohmann::json RandomSearch::state_fields() const {
+  nlohmann::json s;
   s["rng"] = rng_.save();
   s["pending"] = policies_to_json(pending_);
   s["pending_has_best"] = pending_has_best_;
@@ -68,30 +68,20 @@ nlohmann::json RandomSearch::state() const {
   return s;
 }
 
-void RandomSearch::restore(const nlohmann::json& s) {
-  check_state_header(s, name(), settings(), space_);
-  // On any failure the copy is put back: a refused state leaves the learner as it was.
-  const auto backup = *this;
-  try {
-    const auto n = static_cast<Eigen::Index>(space_.size());
-    Rng rng = rng_from_state(s);
-    auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
-    Policy best = vector_from_json(state_at(s, "best"), n, "best");
-    rng_ = rng;
-    pending_ = std::move(pending);
-    pending_has_best_ = state_field<bool>(s, "pending_has_best");
-    has_best_ = state_field<bool>(s, "has_best");
-    best_ = best;
-    best_sum_ = state_field<double>(s, "best_sum");
-    best_count_ = state_field<int>(s, "best_count");
-    iteration_ = state_field<int>(s, "iteration");
-  } catch (const nlohmann::json::exception& e) {
-    *this = backup;
-    throw std::invalid_argument(std::string("learner state: ") + e.what());
-  } catch (...) {
-    *this = backup;
-    throw;
-  }
+void RandomSearch::restore_fields(const nlohmann::json& s) {
+  // Read and checked, then assigned; a throw midway is undone by StatefulLearner::restore.
+  const auto n = static_cast<Eigen::Index>(space_.size());
+  Rng rng = rng_from_state(s);
+  auto pending = policies_from_json(state_at(s, "pending"), n, "pending");
+  Policy best = vector_from_json(state_at(s, "best"), n, "best");
+  rng_ = rng;
+  pending_ = std::move(pending);
+  pending_has_best_ = state_field<bool>(s, "pending_has_best");
+  has_best_ = state_field<bool>(s, "has_best");
+  best_ = best;
+  best_sum_ = state_field<double>(s, "best_sum");
+  best_count_ = state_field<int>(s, "best_count");
+  iteration_ = state_field<int>(s, "iteration");
 }
 
 std::unique_ptr<Learner> make_random_search(const ConfigNode& node, const ParameterSpace& space,

@@ -6,7 +6,7 @@
 #include "core/config_node.hpp"
 #include "core/rng.hpp"
 #include "core/seed.hpp"
-#include "learn/learner.hpp"
+#include "learn/stateful_learner.hpp"
 
 namespace laylearn {
 
@@ -17,7 +17,7 @@ struct RandomSearchSettings {
   bool reevaluate_best = false;
 };
 
-class RandomSearch final : public Learner {
+class RandomSearch final : public StatefulLearner<RandomSearch> {
  public:
   RandomSearch(const ParameterSpace& space, RandomSearchSettings settings, Seed seed);
 
@@ -26,10 +26,12 @@ class RandomSearch final : public Learner {
   void tell(std::span<const Evaluated> batch) override;
   Policy recommend() const override;
   nlohmann::json settings() const override;
-  nlohmann::json state() const override;
-  void restore(const nlohmann::json& state) override;
 
  private:
+  friend class StatefulLearner<RandomSearch>;
+  const ParameterSpace& state_space() const { return space_; }
+  nlohmann::json state_fields() const;
+  void restore_fields(const nlohmann::json& s);
   ParameterSpace space_;
   RandomSearchSettings settings_;
   Rng rng_;

@@ -207,6 +207,35 @@ TEST(PolicyGradient, RestoreRefusesAStateThatDoesNotFit) {
   EXPECT_EQ(pg.state(), good);  // a refused state changes nothing
 }
 
+TEST(PolicyGradient, ItsStateNamesTheLearnerSettingsAndSpaceAndRestoreChecksThem) {
+  PolicyGradientSettings s;
+  PolicyGradient pg(two_dims(), s, Seed(3));
+  pg.tell([&] {
+    std::vector<Evaluated> told;
+    for (const Candidate& c : pg.ask()) told.push_back({c, c.values[0]});
+    return told;
+  }());
+  const nlohmann::json state = pg.state();
+  EXPECT_EQ(state.at("learner"), "policy_gradient");
+  EXPECT_EQ(state.at("settings"), pg.settings());
+  EXPECT_TRUE(state.contains("space") && state.contains("base") && state.contains("rng"));
+  // Other settings, another learner's name: refused, and nothing changes.
+  PolicyGradientSettings other = s;
+  other.step_size = 3;
+  PolicyGradient b(two_dims(), other, Seed(3));
+  const nlohmann::json before = b.state();
+  EXPECT_THROW(b.restore(state), std::invalid_argument);
+  EXPECT_EQ(b.state(), before);
+  nlohmann::json renamed = state;
+  renamed["learner"] = "hill_climb";
+  EXPECT_THROW(pg.restore(renamed), std::invalid_argument);
+  // A checkpoint written before states had the header (its three fields alone) still restores.
+  nlohmann::json legacy = {{"base", state["base"]}, {"rng", state["rng"]}, {"pending", state["pending"]}};
+  PolicyGradient c(two_dims(), s, Seed(99));
+  c.restore(legacy);
+  EXPECT_EQ(c.state(), state);
+}
+
 TEST(PolicyGradient, TellChecksTheBatch) {
   PolicyGradient pg(two_dims(), {}, Seed(1));
   EXPECT_THROW(pg.tell({}), std::logic_error);
