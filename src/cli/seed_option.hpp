@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string>
 
+#include "eval/backend.hpp"  // kMaxRobots
+
 namespace laylearn::cli {
 
 inline CLI::Validator seed_range() {
@@ -26,6 +28,6 @@ inline CLI::Validator seed_range() {
 
 // The --robots range of every command: 1 to 1024 robots (threads or robot processes), as a
 // config's `robots:` (docs/configs.md).
-inline CLI::Range robots_range() { return CLI::Range(1, 1024); }
+inline CLI::Range robots_range() { return CLI::Range(1, kMaxRobots); }
 
 }  // namespace laylearn::cli

@@ -8,6 +8,7 @@
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
 #include "core/seed.hpp"
+#include "eval/backend.hpp"
 #include "learn/registry.hpp"
 #include "tasks/task_registry.hpp"
 
@@ -71,10 +72,7 @@ ComparePlan make_compare_plan(const CompareRequest& r) {
   plan.seeds = r.seeds;
   plan.base.backend = apply_backend_override(plan.base.backend, r.backend);
   if (r.robots) {
-    if (*r.robots < 1 || *r.robots > 1024) {
-      throw InputError("", "--robots", "a whole number from 1 to 1024", std::to_string(*r.robots));
-    }
-    plan.base.robots = *r.robots;
+    plan.base.robots = robots_override(*r.robots);
   }
   if (r.final_trials) {
     if (*r.final_trials < 1) {

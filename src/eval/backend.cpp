@@ -91,6 +91,14 @@ BackendConfig read_backend_config(const ConfigNode& node) {
   return b;
 }
 
+int robots_override(int robots) {
+  if (robots < 1 || robots > kMaxRobots) {
+    throw InputError("", "--robots", "a whole number from 1 to " + std::to_string(kMaxRobots),
+                     std::to_string(robots));
+  }
+  return robots;
+}
+
 BackendConfig apply_backend_override(BackendConfig config, const BackendOverride& o) {
   if (o.backend) {
     const BackendKind kind = backend_kind(*o.backend, "--backend");

@@ -43,6 +43,13 @@ struct BackendOverride {
 // backend. InputError naming the flag, what it needs and what it got otherwise.
 BackendConfig apply_backend_override(BackendConfig config, const BackendOverride& override);
 
+// How many robots a run may use, threads or robot processes: 1 to kMaxRobots, in a config's
+// `robots:`, on the command line and from Python alike.
+inline constexpr int kMaxRobots = 1024;
+// An override of a config's robot count (--robots, or robots= from Python): `robots` itself, or
+// an InputError naming --robots.
+int robots_override(int robots);
+
 // The config's `backend:` node: a name, or a map {name, command, evaluation_time_limit_s,
 // start_time_limit_s, tries} (the last four for `command` only).
 BackendConfig read_backend_config(const ConfigNode& node);

@@ -15,6 +15,7 @@
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/prefixed_lines.hpp"
+#include "eval/backend.hpp"
 #include "eval/measurement.hpp"
 #include "tasks/task_registry.hpp"
 #include "eval/robot_pool.hpp"
@@ -464,13 +465,7 @@ void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
 Experiment read_experiment(const StackRequest& req) {
   Experiment e = read_experiment(req.config);
   if (req.seed) e.seed = *req.seed;
-  if (req.robots) {
-    if (*req.robots < 1 || *req.robots > 1024) {
-      throw InputError("", "--robots", "a whole number from 1 to 1024",
-                       std::to_string(*req.robots));
-    }
-    e.robots = *req.robots;
-  }
+  if (req.robots) e.robots = robots_override(*req.robots);
   for (Layer& l : e.layers) {
     l.config.seed = e.seed;
     l.config.robots = e.robots;

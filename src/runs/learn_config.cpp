@@ -93,7 +93,7 @@ std::uint64_t read_seed(const ConfigNode& node) {
   return static_cast<std::uint64_t>(v);
 }
 
-int read_robots(const ConfigNode& node) { return bounded_int(node, 1, 1024); }
+int read_robots(const ConfigNode& node) { return bounded_int(node, 1, kMaxRobots); }
 
 LearnConfig read_learn_config(const std::filesystem::path& file) {
   const ConfigNode root = ConfigNode::load_file(file.string());

@@ -126,11 +126,7 @@ LearnConfig resolve_learn_request(const LearnRequest& req) {
     task["gait"] = std::filesystem::absolute(*req.gait).lexically_normal().string();
   }
   if (req.seed) config.seed = *req.seed;
-  if (req.robots) {
-    if (*req.robots < 1)
-      throw InputError("", "--robots", "a whole number >= 1", std::to_string(*req.robots));
-    config.robots = *req.robots;
-  }
+  if (req.robots) config.robots = robots_override(*req.robots);
   config.backend = apply_backend_override(config.backend, req.backend);
   return config;
 }

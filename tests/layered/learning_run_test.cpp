@@ -61,6 +61,24 @@ class LearningRun : public testing::TempDirTest {
   }
 };
 
+TEST_F(LearningRun, ARobotCountOutsideOneTo1024IsRefusedBeforeAnyWork) {
+  for (int robots : {0, 1025}) {
+    std::ostringstream progress;
+    LearnRequest request;
+    request.config = write("config.yaml", kConfig);
+    request.out = dir_ / ("r" + std::to_string(robots));
+    request.robots = robots;
+    try {
+      run_learning(request, progress);
+      FAIL() << robots;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a whole number from 1 to 1024"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(request.out));
+  }
+}
+
 TEST_F(LearningRun, WritesEveryFileAndTheResultInThePolicyFormat) {
   const LearnSummary s = run(kConfig, "out");
   for (const char* f : {"config.yaml", "iterations.jsonl", "trials.jsonl", "timings.jsonl",
