@@ -8,5 +8,5 @@ add_library(laylearn_compare
   comparison_report.cpp
   comparison_stats.cpp)
 target_link_libraries(laylearn_compare
-  PUBLIC laylearn_core laylearn_learn laylearn_eval laylearn_tasks laylearn_runs
+  PUBLIC laylearn_core laylearn_learn laylearn_eval laylearn_tasks laylearn_runs laylearn_report
   PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)

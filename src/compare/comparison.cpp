@@ -13,6 +13,7 @@
 #include "eval/measurement.hpp"
 #include "compare/comparison_measure.hpp"
 #include "compare/comparison_plot.hpp"
+#include "report/gnuplot.hpp"
 #include "compare/comparison_report.hpp"
 #include "runs/learning_observer.hpp"
 #include "runs/learning_run.hpp"
@@ -188,7 +189,7 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress,
     for (const LearnConfig& c : configs) runs.push_back(&c);
     observer->check(runs);
   }
-  const fs::path gnuplot = find_gnuplot();
+  const fs::path gnuplot = gnuplot_program();  // checked before any work
   const std::unique_ptr<Task> task = make_task(plan.base.task, plan.base.space, plan.base.dir());
 
   if (!r.resume) {

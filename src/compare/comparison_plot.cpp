@@ -1,11 +1,5 @@
 #include "compare/comparison_plot.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -13,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/format.hpp"
+#include "report/gnuplot.hpp"
 
 namespace laylearn {
 namespace fs = std::filesystem;
@@ -24,12 +19,7 @@ using ojson = nlohmann::ordered_json;
 const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                 "#E69F00", "#56B4E9", "#000000", "#F0E442"};
 
-// gnuplot single-quoted strings take everything literally but a doubled quote.
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 
 // The mean curve as a step function (the recommendation holds until the next one), drawn on to
 // x_end: columns trials, mean, band low, band high.
@@ -52,42 +42,7 @@ std::string curve_data(const ojson& curve, double x_end) {
   return s.str();
 }
 
-void run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string& script) {
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("cannot start gnuplot: fork failed");
-  if (pid == 0) {
-    const int null_out = ::open("/dev/null", O_WRONLY);
-    if (null_out >= 0) ::dup2(null_out, 1);
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    ::execl(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  int raw = 0;
-  while (::waitpid(pid, &raw, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("gnuplot: waitpid failed");
-  }
-  if (!WIFEXITED(raw) || WEXITSTATUS(raw) != 0) {
-    throw std::runtime_error("gnuplot failed (" +
-                             (WIFEXITED(raw) ? "exit status " + std::to_string(WEXITSTATUS(raw))
-                                             : "signal " + std::to_string(WTERMSIG(raw))) +
-                             ") on " + (dir / script).string());
-  }
-}
-
 }  // namespace
-
-fs::path find_gnuplot() {
-  const char* path = std::getenv("PATH");
-  std::istringstream dirs(path ? path : "");
-  for (std::string d; std::getline(dirs, d, ':');) {
-    if (d.empty()) continue;
-    const fs::path candidate = fs::path(d) / "gnuplot";
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  throw std::runtime_error(
-      "gnuplot not found on PATH: `laylearn compare` draws comparison.svg with it "
-      "(Debian: apt-get install gnuplot-nox)");
-}
 
 void plot_comparison(const ojson& c, const fs::path& plot_dir, const fs::path& svg,
                      const fs::path& gnuplot) {
@@ -130,7 +85,7 @@ void plot_comparison(const ojson& c, const fs::path& plot_dir, const fs::path& s
                    quoted(c["reference"]["learner"].get<std::string>() + "'s final level"));
   gp << "plot " << join(layers, ", \\\n     ") << "\n";
   write_file_atomically(plot_dir / "comparison.gp", gp.str());
-  run_gnuplot(gnuplot, plot_dir, "comparison.gp");
+  run_gnuplot(gnuplot, "comparison.gp", plot_dir);
   // gnuplot writes in place; the rename makes the finished plot appear whole.
   fs::rename(plot_dir / "comparison.svg", svg);
   fsync_directory(svg.parent_path());

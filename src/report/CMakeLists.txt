@@ -71,6 +71,7 @@ endif()
 add_library(laylearn_report
   headless_browser.cpp
   inline_svg.cpp
+  gnuplot.cpp
   live_page.cpp
   plot.cpp
   replay.cpp

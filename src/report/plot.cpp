@@ -1,33 +1,15 @@
 #include "report/plot.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "core/format.hpp"
 
-extern char** environ;
-
 namespace laylearn {
 namespace fs = std::filesystem;
 namespace {
 
-// gnuplot's single-quoted strings take everything literally except '' for a quote.
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'')
-      out += "''";
-    else if (c != '\n')
-      out += c;
-  }
-  return out + "'";
-}
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 
 bool has_bars(const PlotSeries& s) {
   for (const PlotPoint& p : s.points) {
@@ -85,22 +67,9 @@ void write_svg_plot(const Plot& plot, const fs::path& svg) {
     out << gnuplot_script(plot, svg);
     if (!out) throw PlotError("cannot write " + script.string());
   }
-  const char* from_env = std::getenv("LAYLEARN_GNUPLOT");
-  std::string program = from_env != nullptr && *from_env != '\0' ? from_env : "gnuplot";
-  std::string arg = script.string();
-  char* argv[] = {program.data(), arg.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = ::posix_spawnp(&pid, program.c_str(), nullptr, nullptr, argv, environ);
-  if (rc != 0) {
-    throw PlotError("cannot run " + program + " (" + std::strerror(rc) +
-                    "): install Debian's gnuplot-nox");
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(svg)) {
-    throw PlotError(program + " failed on " + script.string());
-  }
+  // The script's paths are as given, relative to the working directory: it runs there.
+  run_gnuplot(gnuplot_program(), script, fs::current_path());
+  if (!fs::exists(svg)) throw PlotError("gnuplot wrote no " + svg.string() + " from " + script.string());
 }
 
 }  // namespace laylearn

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "report/gnuplot.hpp"  // PlotError
+
 namespace laylearn {
 
 struct PlotPoint {
@@ -26,12 +28,6 @@ struct Plot {
   std::vector<PlotSeries> series;
   std::optional<std::pair<double, double>> y_range;  // e.g. [0, 1] for success rates
   int width = 720, height = 440;                     // SVG size in pixels
-};
-
-// gnuplot could not be run or failed; what() says why.
-class PlotError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 // The gnuplot script for `plot` with its data inline, writing to `svg`.
