@@ -1,6 +1,8 @@
 #include "core/format.hpp"
 
 #include <charconv>
+#include <iomanip>
+#include <sstream>
 
 namespace laylearn {
 
@@ -8,6 +10,26 @@ std::string fmt_num(double v) {
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
+}
+
+std::string fmt_sig(double v, int digits) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string fmt_fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string fmt_trimmed(double v, int digits) {
+  std::string t = fmt_fixed(v, digits);
+  if (t.find('.') == std::string::npos) return t;
+  t.erase(t.find_last_not_of('0') + 1);
+  if (!t.empty() && t.back() == '.') t.pop_back();
+  return t;
 }
 
 std::string join(const std::vector<std::string>& parts, const std::string& sep) {

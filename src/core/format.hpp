@@ -7,8 +7,15 @@
 
 namespace laylearn {
 
-// The shortest text that reads back as the same double ("0.1", "245", "1e-09").
+// The number formats of the program's messages, logs and reports, one place for each:
+// the shortest text that reads back as the same double ("0.1", "245", "1e-09");
 std::string fmt_num(double v);
+// `digits` significant digits, as a C++ stream writes them (%g: "0.1667", "372.5", "1e-05");
+std::string fmt_sig(double v, int digits);
+// `digits` digits after the point (%f: fmt_fixed(2.5, 1) is "2.5", fmt_fixed(0.25, 0) is "0");
+std::string fmt_fixed(double v, int digits);
+// fmt_fixed without trailing zeros or a trailing point ("2.5", "60", "0.008").
+std::string fmt_trimmed(double v, int digits);
 std::string join(const std::vector<std::string>& parts, const std::string& sep);
 
 // Text from input (names, units, task names) as Markdown that shows exactly that text: HTML and

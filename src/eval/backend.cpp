@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
+#include "core/format.hpp"
 #include "eval/mpi_evaluator.hpp"
 #include "eval/mpi_session.hpp"
 #include "eval/robot_protocol.hpp"
@@ -21,12 +22,7 @@ double positive_seconds(const ConfigNode& node, const std::string& key, double f
   return v;
 }
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
+std::string number_text(double v) { return fmt_sig(v, 17); }
 
 }  // namespace
 

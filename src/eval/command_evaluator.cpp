@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "eval/robot_process.hpp"
+#include "core/format.hpp"
 
 namespace laylearn {
 namespace {
@@ -28,12 +29,7 @@ RobotProcess::Clock::time_point after(double seconds) {
                                           std::chrono::duration<double>(seconds));
 }
 
-std::string seconds_text(double s) {
-  std::string t = std::to_string(s);
-  t.erase(t.find_last_not_of('0') + 1);
-  if (!t.empty() && t.back() == '.') t.pop_back();
-  return t;
-}
+std::string seconds_text(double s) { return fmt_trimmed(s, 6); }
 
 }  // namespace
 

@@ -7,24 +7,20 @@
 #include <sstream>
 #include <vector>
 
+#include "core/format.hpp"
+
 namespace laylearn {
 namespace {
 
 // Colours that stay apart for the colour-blind (Okabe-Ito).
 const char* const kColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9"};
 
-std::string num(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", v);
-  return text;
-}
+std::string num(double v) { return fmt_fixed(v, 1); }
 
 // A tick label: as few digits as the step needs.
 std::string tick_label(double v, double step) {
   const int digits = std::clamp(static_cast<int>(std::ceil(-std::log10(step))), 0, 6);
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, std::abs(v) < step * 1e-9 ? 0.0 : v);
-  return text;
+  return fmt_fixed(std::abs(v) < step * 1e-9 ? 0.0 : v, digits);
 }
 
 // 1, 2 or 5 times a power of ten, giving about `target` ticks over [lo, hi].

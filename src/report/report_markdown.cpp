@@ -8,11 +8,7 @@
 namespace laylearn {
 namespace {
 
-std::string num(double v, int digits = 4) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
+std::string num(double v, int digits = 4) { return fmt_sig(v, digits); }
 
 std::string interval_text(const std::optional<Interval>& i) {
   if (!i) return "-";

@@ -59,16 +59,8 @@ class Numbers {
   const std::vector<ojson>& lines_;
 };
 
-std::string pct(double v) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(1) << 100 * v << "%";
-  return s.str();
-}
-std::string num(double v, int digits = 4) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
+std::string pct(double v) { return fmt_fixed(100 * v, 1) + "%"; }
+std::string num(double v, int digits = 4) { return fmt_sig(v, digits); }
 std::string ci_pct(const Interval& i) { return "[" + pct(i.lo) + ", " + pct(i.hi) + "]"; }
 std::string hours(double seconds) {
   return num(seconds, 6) + " s (" + num(seconds / 3600, 3) + " h)";

@@ -97,17 +97,8 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
-std::string brief(double v) {
-  std::ostringstream s;
-  s << std::setprecision(4) << v;
-  return s.str();
-}
+std::string fixed(double v, int digits) { return fmt_fixed(v, digits); }
+std::string brief(double v) { return fmt_sig(v, 4); }
 
 void append_timing(JsonlLog& log, const ojson& j) { log.append(j.dump()); }
 
