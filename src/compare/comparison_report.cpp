@@ -59,7 +59,7 @@ ojson learner_json(const LearnerOutcome& l,
     seconds.push_back(r.robot_seconds);
   }
   const MeanInterval final_score = mean_ci95(finals);
-  ojson j = {{"settings", ojson::parse(l.settings.dump())},
+  ojson j = {{"settings", ojson(l.settings)},
              {"final_score_mean", final_score.mean},
              {"final_score_ci95", interval_json(final_score.ci95)}};
   if (!final_score.ci95) j["final_score_ci95_note"] = "one seed: no interval over seeds";

@@ -33,7 +33,7 @@ PlannedEvaluation evaluation(EvaluationKind kind, const std::string& gait,
   e.gait = gait;
   e.policy_of = policy_of;
   e.values = p;
-  e.policy = ojson::parse(space.to_json(p).dump());
+  e.policy = ojson(space.to_json(p));
   e.trial_set = trial_set;
   e.trials = trials;
   return e;

@@ -41,7 +41,7 @@ ojson named(const ParameterSpace& space, const Policy& p) {
 
 // Objects keyed by parameter names are logged in the space's order, the rest as they are.
 ojson in_space_order(const ParameterSpace& space, const nlohmann::json& v) {
-  ojson plain = ojson::parse(v.dump());
+  ojson plain = v;  // nlohmann converts between its json types directly
   if (!v.is_object()) return plain;
   ojson out = ojson::object();
   for (const auto& name : space.names()) {
@@ -56,7 +56,7 @@ ojson in_space_order(const ParameterSpace& space, const nlohmann::json& v) {
 ojson outcome_json(const TrialOutcome& t) {
   return {{"value", t.value},
           {"robot_seconds", t.robot_seconds},
-          {"detail", ojson::parse(t.detail.dump())}};
+          {"detail", ojson(t.detail)}};
 }
 
 std::string trial_line(const ojson& iteration, std::size_t policy, int trial,
@@ -76,7 +76,7 @@ ojson iteration_record(std::int64_t i, const Learner& learner, const ParameterSp
              {"base", named(space, base)},
              {"increments", in_space_order(space, space.increments_json())},
              {"bounds", in_space_order(space, space.bounds_json())}};
-  const ojson settings = ojson::parse(learner.settings().dump());
+  const ojson settings = learner.settings();
   for (const auto& [k, v] : settings.items()) r[k] = v;
   ojson policies = ojson::array();
   for (std::size_t p = 0; p < batch.size(); ++p) {
