@@ -152,6 +152,43 @@ TEST_F(RunCommand, AStackKilledInEitherLayerOrBetweenResumesToTheSameResultsAndR
   }
 }
 
+TEST_F(RunCommand, AnOverlappingStackKilledWhileItsUpperLayerLearnsOrFreezesResumesToTheSameFiles) {
+  const auto cfg = write("reopen.yaml", testing::reopening_experiment(2)).string();
+  ASSERT_EQ(run(cfg, "whole").status, 0);
+  struct Point {
+    std::string name;
+    fs::path file;
+    std::string needle;
+    int count;
+  };
+  // While the re-opening layer learns, and once its joint result is written (while its parts,
+  // the refined lower result with its own measurement, are being made, or just after).
+  const std::vector<Point> points = {
+      {"learning", "layers/top/iterations.jsonl", "\n", 3},
+      {"freezing", "layers/top/result.yaml", "policy", 1},
+  };
+  for (const Point& p : points) {
+    const std::string out = "killed-" + p.name;
+    const std::string log = (dir_ / ("log-" + out)).string();
+    const pid_t pid = testing::start_program({"run", cfg, "--out", (dir_ / out).string()}, log);
+    wait_for(dir_ / out / p.file, p.needle, p.count);
+    ::kill(pid, SIGKILL);
+    ASSERT_EQ(testing::wait_program(pid, log).status, -SIGKILL) << p.name << ": finished first";
+    ASSERT_FALSE(fs::exists(dir_ / out / "report.json")) << p.name;
+    const auto resumed = run(cfg, out, {"--resume"});
+    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
+    for (const std::string file :
+         {"experiment.yaml", "manifest.json", "report.json", "layers/base/result.yaml",
+          "layers/top/result.yaml", "layers/top/parts/top.yaml", "layers/top/parts/base.yaml",
+          "layers/top/iterations.jsonl"}) {
+      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
+    }
+    EXPECT_EQ(sorted_lines(read(dir_ / out / "layers/top/parts/base-trials.jsonl")),
+              sorted_lines(read(dir_ / "whole/layers/top/parts/base-trials.jsonl")))
+        << p.name;
+  }
+}
+
 TEST_F(RunCommand, RefusesBadExperimentsWithStatusTwoAMessageAndNoDirectory) {
   const std::string good = testing::two_layer_experiment();
   struct Case {

@@ -37,4 +37,18 @@ layers:
 )";
 }
 
+// The same stack with the top layer re-opening the base layer's a (with the base layer's
+// increment and bounds) and b (with its own), or with the given `reopen:` block.
+inline std::string reopening_experiment(
+    int trial_wall_ms = 0,
+    const std::string& reopen = "    reopen:\n"
+                                "      - layer: base\n"
+                                "        parameters: [a, {name: b, increment: 0.25, lower: "
+                                "-5, upper: 5}]\n") {
+  std::string e = two_layer_experiment(trial_wall_ms);
+  const std::string anchor = "    uses: [base]\n";
+  e.insert(e.find(anchor) + anchor.size(), reopen);
+  return e;
+}
+
 }  // namespace laylearn::testing

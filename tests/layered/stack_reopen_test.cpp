@@ -20,17 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The two-layer benchmark stack with the top layer re-opening the base layer's a (with the base
-// layer's increment and bounds) and b (with its own).
-std::string reopening_experiment(const std::string& reopen =
-                                     "    reopen:\n"
-                                     "      - layer: base\n"
-                                     "        parameters: [a, {name: b, increment: 0.25, lower: "
-                                     "-5, upper: 5}]\n") {
-  std::string e = testing::two_layer_experiment();
-  const std::string anchor = "    uses: [base]\n";
-  e.insert(e.find(anchor) + anchor.size(), reopen);
-  return e;
+std::string reopening_experiment() { return testing::reopening_experiment(); }
+std::string reopening_experiment(const std::string& reopen) {
+  return testing::reopening_experiment(0, reopen);
 }
 
 class StackReopen : public testing::TempDirTest {
