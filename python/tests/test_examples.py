@@ -6,10 +6,10 @@ import pytest
 
 
 @pytest.mark.parametrize("name", ["own_function", "custom_layer", "two_layers", "bandit_env",
-                                  "robot_walk"])
+                                  "robot_walk", "pictures"])
 def test_example_runs(source, tmp_path, name):
     args = [sys.executable, str(source / "examples" / "python" / f"{name}.py")]
-    if name in ("custom_layer", "two_layers"):
+    if name in ("custom_layer", "two_layers", "pictures"):
         args.append(str(tmp_path))
     p = subprocess.run(args, capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert p.returncode == 0, p.stderr
@@ -27,6 +27,13 @@ def test_example_runs(source, tmp_path, name):
         assert near > -0.2 and far > -0.5, out  # metres missed on average, 50 fresh throws
         assert (tmp_path / "stack" / "report.md").is_file()
         assert (tmp_path / "stack" / "layers" / "far" / "iterations.jsonl").is_file()
+    elif name == "pictures":
+        assert out.startswith("t = 0.800 s")
+        for file, (w, h) in (("follow.ppm", (480, 360)), ("head.ppm", (208, 160))):
+            data = (tmp_path / file).read_bytes()
+            header = b"P6 %d %d 255\n" % (w, h)
+            assert data.startswith(header) and len(data) == len(header) + 3 * w * h
+            assert len(set(data[len(header):])) > 50  # a picture, not a blank
     elif name == "bandit_env":
         assert "best of 200 episodes" in out and "noisy_quadratic" in out
     else:
