@@ -55,6 +55,11 @@ foreach(room core learn eval robot tasks report runs layered compare live reprod
   endif()
 endforeach()
 include(cmake/install.cmake)  # the installable package (docs/library.md)
+include(cmake/precompiled_headers.cmake)
+laylearn_precompile(HEADERS ${laylearn_pch_library} TARGETS
+  laylearn_core laylearn_learn laylearn_eval laylearn_robot laylearn_render laylearn_tasks
+  laylearn_report laylearn_runs laylearn_layered laylearn_compare laylearn_live laylearn_reproduce)
+laylearn_precompile(HEADERS ${laylearn_pch_library} <CLI/CLI.hpp> TARGETS laylearn)
 
 if(LAYLEARN_BUILD_TESTS)
   enable_testing()
@@ -65,6 +70,14 @@ endif()
 if(LAYLEARN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  set(test_targets)
+  foreach(room core learn learners eval robot tasks layered report live cli)
+    if(TARGET ${room}_tests)
+      list(APPEND test_targets ${room}_tests)
+    endif()
+  endforeach()
+  laylearn_precompile(HEADERS ${laylearn_pch_library} <gtest/gtest.h> <gmock/gmock.h>
+                      TARGETS ${test_targets})
 endif()
 if(LAYLEARN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
