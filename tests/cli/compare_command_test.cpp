@@ -2,9 +2,7 @@
 #include <sys/stat.h>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <filesystem>
-#include <thread>
 
 #include "../layered/run_fixture.hpp"
 #include "core/config_node.hpp"
@@ -293,14 +291,10 @@ TEST_F(CompareCommand, AKilledComparisonResumesToTheSameResults) {
   // Kill once cmaes's first run has logged an iteration: policy_gradient is finished by then.
   std::vector<std::string> all = {"compare"};
   for (const auto& a : with_out("cut")) all.push_back(a);
-  const std::string log = (dir_ / "log-cut").string();
-  const pid_t pid = testing::start_program(all, log);
-  const fs::path marker = dir_ / "cut/runs/cmaes/seed-1/iterations.jsonl";
-  for (int i = 0; i < 20000 && !(fs::exists(marker) && fs::file_size(marker) > 0); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ::kill(pid, SIGKILL);
-  ASSERT_EQ(testing::wait_program(pid, log).status, -SIGKILL);
+  ASSERT_EQ(testing::kill_after_lines(all, (dir_ / "log-cut").string(),
+                                      dir_ / "cut/runs/cmaes/seed-1/iterations.jsonl", 1)
+                .status,
+            -SIGKILL);
   // The two finished learners' table is there, marked partial.
   const json partial = load(dir_ / "cut/comparison.json");
   EXPECT_EQ(partial["partial"], true);

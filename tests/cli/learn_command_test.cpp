@@ -1,9 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <sstream>
-#include <thread>
 
 #include "../layered/run_fixture.hpp"
 #include "run_program.hpp"
@@ -95,17 +93,10 @@ TEST_F(LearnCommand, AKilledRunResumesToByteIdenticalLogsAndResult) {
   ASSERT_EQ(learn({}, cfg, "whole").status, 0);
   for (int stop_after : {3, 7}) {
     const std::string out = "killed" + std::to_string(stop_after);
-    const pid_t pid =
-        testing::start_program({"learn", cfg, "--out", (dir_ / out).string(), "--robots", "2"},
-                               (dir_ / ("log-" + out)).string());
-    const auto log = dir_ / out / "iterations.jsonl";
-    for (int waited = 0; waited < 20000; waited += 2) {
-      std::string text = read(log);
-      if (std::count(text.begin(), text.end(), '\n') >= stop_after) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    ::kill(pid, SIGKILL);
-    const auto killed = testing::wait_program(pid, (dir_ / ("log-" + out)).string());
+    const auto killed = testing::kill_after_lines(
+        {"learn", cfg, "--out", (dir_ / out).string(), "--robots", "2"},
+        (dir_ / ("log-" + out)).string(), dir_ / out / "iterations.jsonl",
+        static_cast<std::size_t>(stop_after));
     ASSERT_EQ(killed.status, -SIGKILL) << "the run finished before the kill";
     ASSERT_FALSE(std::filesystem::exists(dir_ / out / "result.yaml"));
     const auto resumed = learn({"--resume"}, cfg, out);

@@ -5,10 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <iomanip>
 #include <sstream>
-#include <thread>
 
 #include "../layered/run_fixture.hpp"
 #include "reproduce/plan.hpp"
@@ -96,15 +94,12 @@ TEST_F(ReproduceCommand, RunsEndToEndKilledOrCutResumesToTheSameReport) {
   ASSERT_GE(planned, 9u);
 
   // Killed by SIGKILL once a few evaluations are logged, then resumed.
-  const std::string log = (dir_ / "log-killed").string();
-  const pid_t pid = testing::start_program(
-      {"reproduce", "--plan", plan_, "--out", (dir_ / "killed").string()}, log);
-  for (int waited = 0; waited < 120000; ++waited) {
-    if (count_lines(read(dir_ / "killed/evaluations.jsonl")) >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ::kill(pid, SIGKILL);
-  ASSERT_EQ(testing::wait_program(pid, log).status, -SIGKILL) << "finished before the kill";
+  ASSERT_EQ(testing::kill_after_lines(
+                {"reproduce", "--plan", plan_, "--out", (dir_ / "killed").string()},
+                (dir_ / "log-killed").string(), dir_ / "killed/evaluations.jsonl", 3, 120000)
+                .status,
+            -SIGKILL)
+      << "finished before the kill";
   ASSERT_FALSE(fs::exists(dir_ / "killed/report.json"));
   const auto resumed = reproduce("killed", {"--resume"});
   ASSERT_EQ(resumed.status, 0) << resumed.err;

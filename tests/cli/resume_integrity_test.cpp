@@ -3,11 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "../layered/run_fixture.hpp"
 #include "../layered/stack_fixture.hpp"
@@ -56,16 +54,12 @@ class ResumeIntegrity : public testing::TempDirTest {
 TEST_F(ResumeIntegrity, BitFlipsInAKilledRunAreRefusedWithStatusTwoOrChangeNothing) {
   write("c.yaml", kConfig);
   ASSERT_EQ(learn("whole").status, 0);
-  const pid_t pid = testing::start_program(
-      {"learn", (dir_ / "c.yaml").string(), "--out", (dir_ / "killed").string(), "--robots", "2"},
-      (dir_ / "log-killed").string());
-  for (int waited = 0; waited < 20000; waited += 2) {
-    const std::string text = read(dir_ / "killed/iterations.jsonl");
-    if (std::count(text.begin(), text.end(), '\n') >= 4) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(pid, SIGKILL);
-  ASSERT_EQ(testing::wait_program(pid, (dir_ / "log-killed").string()).status, -SIGKILL);
+  ASSERT_EQ(testing::kill_after_lines({"learn", (dir_ / "c.yaml").string(), "--out",
+                                       (dir_ / "killed").string(), "--robots", "2"},
+                                      (dir_ / "log-killed").string(),
+                                      dir_ / "killed/iterations.jsonl", 4)
+                .status,
+            -SIGKILL);
   std::map<std::string, std::string> state;
   for (const char* f :
        {"config.yaml", "checkpoint.json", "iterations.jsonl", "trials.jsonl", "timings.jsonl"})
@@ -105,15 +99,11 @@ TEST_F(ResumeIntegrity, AStackKilledInItsUpperLayerResumesExactlyAfterBeingMoved
     return testing::run_program(args, (dir_ / ("log-" + out)).string());
   };
   ASSERT_EQ(run("whole").status, 0);
-  const pid_t pid = testing::start_program({"run", cfg, "--out", (dir_ / "killed").string()},
-                                           (dir_ / "log-killed").string());
-  for (int waited = 0; waited < 30000; waited += 2) {
-    const std::string text = read(dir_ / "killed/layers/top/iterations.jsonl");
-    if (std::count(text.begin(), text.end(), '\n') >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(pid, SIGKILL);
-  ASSERT_EQ(testing::wait_program(pid, (dir_ / "log-killed").string()).status, -SIGKILL);
+  ASSERT_EQ(testing::kill_after_lines({"run", cfg, "--out", (dir_ / "killed").string()},
+                                      (dir_ / "log-killed").string(),
+                                      dir_ / "killed/layers/top/iterations.jsonl", 3)
+                .status,
+            -SIGKILL);
   fs::rename(dir_ / "killed", dir_ / "moved");
   const testing::Finished f = run("moved", {"--resume"});
   ASSERT_EQ(f.status, 0) << f.err;
