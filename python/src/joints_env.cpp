@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "robot/capture_motion.hpp"
 #include "robot_objects.hpp"
 
 namespace laylearn::python {
@@ -30,13 +31,14 @@ struct StepResult {
   int frames = 0;
 };
 
-// The capture sensor's reading (robot/capture_motion.hpp): the neck-tilt target at or below
-// -70 deg while the joint stalls above it, the ball's centre 40 to 160 mm in front of the torso
+// The capture sensor's reading (robot/capture_motion.hpp): the neck-tilt target at or below the
+// capture's threshold (-70 deg) while the joint stalls above it, the ball's centre 40 to 160 mm in front of the torso
 // origin and within 60 mm of its midline.
 bool captured(const Robot& r) {
   const std::size_t tilt = index(JointId::neck_tilt);
   const Vec3mm b = r.ball_in_body_mm();
-  return r.servos().targets().deg[tilt] <= -70 && r.joint_positions_deg().deg[tilt] > -70 &&
+  const double threshold = CaptureSettings{}.captured_above_tilt_deg;
+  return r.servos().targets().deg[tilt] <= threshold && r.joint_positions_deg().deg[tilt] > threshold &&
          b.x >= 40 && b.x <= 160 && std::abs(b.y) <= 60;
 }
 
