@@ -18,8 +18,9 @@ set(laylearn_pch_library ${laylearn_pch_standard} <Eigen/Core> <nlohmann/json.hp
 # laylearn_precompile(HEADERS h... TARGETS owner others...): the first target builds the header,
 # the others reuse it (they must be compiled with the same flags: same kind of target, same options).
 # GCC 12 reports false positives inside std::string's inlined copies once <string> comes from a
-# precompiled header (GCC bugs 105651 and 105329: -Warray-bounds, -Wstringop-overflow,
-# -Wstringop-overread); the build without precompiled headers keeps these warnings.
+# precompiled header (-Warray-bounds, -Wstringop-overflow, -Wstringop-overread: the middle-end
+# warnings of the family of GCC bug 105651, whose -Wrestrict the build already turns off); the
+# build without precompiled headers keeps these warnings.
 if(LAYLEARN_PRECOMPILED_HEADERS)
   target_compile_options(laylearn_warnings INTERFACE -Wno-array-bounds -Wno-stringop-overflow
                          -Wno-stringop-overread)
