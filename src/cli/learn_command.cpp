@@ -1,5 +1,4 @@
 // laylearn learn CONFIG --out DIR [--seed S] [--robots R] [--gait FILE] [--resume] [--backend B ...]
-#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -69,8 +68,8 @@ void add_learn_command(CLI::App& app) {
                      s = run_learning(request, progress, observer);
                    });
     std::cout << "learned in " << s.iterations << " iterations, " << s.trials << " trials, "
-              << fmt_num(s.robot_seconds) << " s of robot time: score " << std::setprecision(4)
-              << s.score << " (" << s.score_unit << ") -> " << s.result_file.string() << std::endl;
+              << fmt_num(s.robot_seconds) << " s of robot time: score " << fmt_sig(s.score, 4)
+              << " (" << s.score_unit << ") -> " << s.result_file.string() << std::endl;
   });
 }
 

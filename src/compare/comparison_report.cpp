@@ -1,7 +1,6 @@
 #include "compare/comparison_report.hpp"
 
 #include <algorithm>
-#include <iomanip>
 #include <sstream>
 
 #include "core/format.hpp"
@@ -21,11 +20,7 @@ ojson optional_json(const std::optional<double>& v) {
   return *v;
 }
 
-std::string fraction_key(double f) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(1) << f;
-  return s.str();
-}
+std::string fraction_key(double f) { return fmt_fixed(f, 1); }
 
 // Trials and robot time until the learner's mean curve first reaches `level`, and per seed.
 ojson reach_json(const LearnerOutcome& l, double level) {
@@ -100,9 +95,7 @@ ojson learner_json(const LearnerOutcome& l,
 
 std::string num(const ojson& v) {
   if (v.is_null()) return "-";
-  std::ostringstream s;
-  s << std::setprecision(3) << std::fixed << v.get<double>();
-  return s.str();
+  return fmt_fixed(v.get<double>(), 3);
 }
 
 std::string reach_cell(const ojson& r, std::size_t seeds) {
@@ -142,10 +135,8 @@ std::string reading(const ojson& c) {
     for (std::size_t i = 0; i < reached.size(); ++i) {
       s << (i ? ", " : "") << reached[i].second << " " << reached[i].first;
       if (!ref_trials.is_null() && reached[i].second != ref && ref_trials.get<std::int64_t>() > 0) {
-        std::ostringstream r;
-        r << std::setprecision(2)
-          << static_cast<double>(reached[i].first) / ref_trials.get<double>();
-        s << " (" << r.str() << " x " << ref << "'s)";
+        s << " (" << fmt_sig(static_cast<double>(reached[i].first) / ref_trials.get<double>(), 2)
+          << " x " << ref << "'s)";
       }
     }
     s << ". ";
@@ -264,10 +255,9 @@ std::string comparison_markdown(const ojson& c) {
       << interval_cell(l["final_score_ci95"]) << " |";
     for (const auto& [key, r] : l["trials_to_fraction"].items())
       s << " " << reach_cell(r, seeds) << " |";
-    std::ostringstream hours;
-    hours << std::fixed << std::setprecision(2) << l["robot_seconds"].get<double>() / 3600;
     s << " " << reach_cell(l["trials_to_reference"], seeds) << " | "
-      << fmt_num(l["trials"].get<double>()) << " | " << hours.str() << " |\n";
+      << fmt_num(l["trials"].get<double>()) << " | "
+      << fmt_fixed(l["robot_seconds"].get<double>() / 3600, 2) << " |\n";
   }
   s << "\n**Reading.** " << reading(c) << "\n\n"
     << "Per-seed final scores, curves and settings: comparison.json. Plot: comparison.svg.\n";

@@ -1,27 +1,15 @@
 #include "report/live_page.hpp"
 
-#include <cstdio>
 #include <sstream>
 
 #include "core/duration.hpp"
+#include "core/format.hpp"
 #include "report/inline_svg.hpp"
 #include "report/replay.hpp"
 #include "report/report.hpp"
 
 namespace laylearn {
 namespace {
-
-std::string g4(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v);
-  return text;
-}
-
-std::string f1(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", v);
-  return text;
-}
 
 std::string iterations_text(const LiveProgress& p) {
   return std::to_string(p.iterations) +
@@ -72,12 +60,12 @@ void summary_table(std::ostringstream& o, const LivePage& page) {
     if (s.progress) {
       const LiveProgress& p = *s.progress;
       o << "<td class=\"n\">" << iterations_text(p) << "</td><td class=\"n\">" << trials_text(p)
-        << "</td><td class=\"n\">" << f1(p.robot_seconds) << " s</td><td class=\"n\">"
+        << "</td><td class=\"n\">" << fmt_fixed(p.robot_seconds, 1) << " s</td><td class=\"n\">"
         << duration_text(p.elapsed_seconds) << "</td><td class=\"n\">"
         << (s.status == "finished" ? std::string("done")
                                    : p.eta_seconds ? duration_text(*p.eta_seconds)
                                                    : std::string("-"))
-        << "</td><td class=\"n\">" << (p.best_score ? g4(*p.best_score) : std::string("-"))
+        << "</td><td class=\"n\">" << (p.best_score ? fmt_sig(*p.best_score, 4) : std::string("-"))
         << "</td>";
     } else {
       o << "<td colspan=\"6\" class=\"pending\">"
@@ -111,8 +99,8 @@ void section_box(std::ostringstream& o, const LiveSection& s, std::size_t k) {
       << (s.status == "finished" ? "learned" : "current base") << "</th></tr>";
     for (const LiveParameter& p : s.base) {
       o << "<tr><td>" << html_escape(p.name) << "</td><td>" << html_escape(p.unit)
-        << "</td><td class=\"n\">" << g4(p.initial) << "</td><td class=\"n\">" << g4(p.base)
-        << "</td></tr>";
+        << "</td><td class=\"n\">" << fmt_sig(p.initial, 4) << "</td><td class=\"n\">"
+        << fmt_sig(p.base, 4) << "</td></tr>";
     }
     o << "</table></div>";
   }
@@ -121,9 +109,10 @@ void section_box(std::ostringstream& o, const LiveSection& s, std::size_t k) {
     const LiveTrace& t = *s.trace;
     o << "<h3>Latest traced trial</h3><p class=\"note\">One trial of the base policy after "
          "iteration "
-      << t.after_iteration << " on a seed of its own (value " << g4(t.value) << ", "
-      << f1(t.robot_seconds) << " s of robot time); never logged, never told to the learner. "
-      << t.traced << " traced so far, " << f1(t.traced_robot_seconds)
+      << t.after_iteration << " on a seed of its own (value " << fmt_sig(t.value, 4) << ", "
+      << fmt_fixed(t.robot_seconds, 1)
+      << " s of robot time); never logged, never told to the learner. " << t.traced
+      << " traced so far, " << fmt_fixed(t.traced_robot_seconds, 1)
       << " s of robot time apart from the run's.</p>";
     o << "<iframe title=\"replay\" srcdoc=\"" << html_escape(replay_page(t.replay))
       << "\"></iframe>";
