@@ -3,9 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <sstream>
-#include <thread>
 
 #include "../layered/run_fixture.hpp"
 #include "../layered/stack_fixture.hpp"
@@ -40,17 +38,28 @@ class RunCommand : public testing::TempDirTest {
     args.insert(args.end(), extra.begin(), extra.end());
     return run_program(args, (dir_ / ("log-" + out)).string());
   }
-  // Waits until `file` holds `needle` `count` times (the run's progress on disk).
-  void wait_for(const fs::path& file, const std::string& needle, int count) {
-    for (int waited = 0; waited < 30000; ++waited) {
-      const std::string text = read(file);
-      int n = 0;
-      for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
-        ++n;
-      if (n >= count) return;
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    FAIL() << "never saw " << needle << " in " << file;
+  // Where a stack run is killed: once `file` (relative to the run) holds `needle` `count` times.
+  struct KillPoint {
+    std::string name;
+    fs::path file;
+    std::string needle;
+    int count;
+  };
+  static int occurrences(const std::string& text, const std::string& needle) {
+    int n = 0;
+    for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+    return n;
+  }
+  // Runs the stack of `config` into `out` and kills it with SIGKILL at `p`, before it finished.
+  void kill_run_at(const std::string& config, const std::string& out, const KillPoint& p) {
+    const fs::path file = dir_ / out / p.file;
+    const auto killed = testing::kill_when(
+        {"run", config, "--out", (dir_ / out).string()}, (dir_ / ("log-" + out)).string(),
+        [&] { return occurrences(read(file), p.needle) >= p.count; });
+    ASSERT_GE(occurrences(read(file), p.needle), p.count)
+        << p.name << ": never saw " << p.needle << " in " << file;
+    ASSERT_EQ(killed.status, -SIGKILL) << p.name << ": finished first";
+    ASSERT_FALSE(fs::exists(dir_ / out / "report.json")) << p.name;
   }
 };
 
@@ -110,25 +119,14 @@ TEST_F(RunCommand, AResumedStackWhoseExperimentChangedRelearnsTheStaleLayersOrRe
 TEST_F(RunCommand, AStackKilledInEitherLayerOrBetweenResumesToTheSameResultsAndReport) {
   const auto cfg = write("two.yaml", testing::two_layer_experiment(2)).string();
   ASSERT_EQ(run(cfg, "whole").status, 0);
-  struct Point {
-    std::string name;
-    fs::path file;  // relative to the run
-    std::string needle;
-    int count;
-  };
-  const std::vector<Point> points = {
+  const std::vector<KillPoint> points = {
       {"lower", "layers/base/iterations.jsonl", "\n", 3},
       {"between", "manifest.json", "\"finished\"", 1},
       {"upper", "layers/top/iterations.jsonl", "\n", 3},
   };
-  for (const Point& p : points) {
+  for (const KillPoint& p : points) {
     const std::string out = "killed-" + p.name;
-    const std::string log = (dir_ / ("log-" + out)).string();
-    const pid_t pid = testing::start_program({"run", cfg, "--out", (dir_ / out).string()}, log);
-    wait_for(dir_ / out / p.file, p.needle, p.count);
-    ::kill(pid, SIGKILL);
-    ASSERT_EQ(testing::wait_program(pid, log).status, -SIGKILL) << p.name << ": finished first";
-    ASSERT_FALSE(fs::exists(dir_ / out / "report.json")) << p.name;
+    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
     // Where the kill landed: the lower layer unfinished, or frozen with the upper one unfinished.
     EXPECT_EQ(fs::exists(dir_ / out / "layers/base/result.yaml"), p.name != "lower") << p.name;
     EXPECT_FALSE(fs::exists(dir_ / out / "layers/top/result.yaml")) << p.name;
@@ -155,26 +153,15 @@ TEST_F(RunCommand, AStackKilledInEitherLayerOrBetweenResumesToTheSameResultsAndR
 TEST_F(RunCommand, AnOverlappingStackKilledWhileItsUpperLayerLearnsOrFreezesResumesToTheSameFiles) {
   const auto cfg = write("reopen.yaml", testing::reopening_experiment(2)).string();
   ASSERT_EQ(run(cfg, "whole").status, 0);
-  struct Point {
-    std::string name;
-    fs::path file;
-    std::string needle;
-    int count;
-  };
   // While the re-opening layer learns, and once its joint result is written (while its parts,
   // the refined lower result with its own measurement, are being made, or just after).
-  const std::vector<Point> points = {
+  const std::vector<KillPoint> points = {
       {"learning", "layers/top/iterations.jsonl", "\n", 3},
       {"freezing", "layers/top/result.yaml", "policy", 1},
   };
-  for (const Point& p : points) {
+  for (const KillPoint& p : points) {
     const std::string out = "killed-" + p.name;
-    const std::string log = (dir_ / ("log-" + out)).string();
-    const pid_t pid = testing::start_program({"run", cfg, "--out", (dir_ / out).string()}, log);
-    wait_for(dir_ / out / p.file, p.needle, p.count);
-    ::kill(pid, SIGKILL);
-    ASSERT_EQ(testing::wait_program(pid, log).status, -SIGKILL) << p.name << ": finished first";
-    ASSERT_FALSE(fs::exists(dir_ / out / "report.json")) << p.name;
+    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
     const auto resumed = run(cfg, out, {"--resume"});
     ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
     for (const std::string file :
