@@ -14,9 +14,10 @@
 // state() is the header with the fields beside it (one object; the fields must not be named
 // learner, settings or space). restore() checks the header, then calls restore_fields on the whole
 // state; if that throws, the learner is put back as it was (a copy is taken first: the learner
-// must be copyable) and the error is a std::invalid_argument (others are turned into one). A learner whose older states had no
-// header may say `static constexpr bool kHeaderlessStatesAccepted = true;`: a state without the
-// header's "learner" key then skips the check.
+// must be copyable) and the error is a std::invalid_argument (others are turned into one). A
+// learner whose older states had no header may say
+// `static constexpr bool kHeaderlessStatesAccepted = true;`: a state without the header's
+// "learner" key then skips the check.
 #pragma once
 
 #include <nlohmann/json.hpp>
