@@ -56,9 +56,8 @@ foreach(room core learn eval robot tasks report runs layered compare live reprod
 endforeach()
 include(cmake/install.cmake)  # the installable package (docs/library.md)
 include(cmake/precompiled_headers.cmake)
-laylearn_precompile(HEADERS ${laylearn_pch_library} TARGETS
-  laylearn_core laylearn_learn laylearn_eval laylearn_robot laylearn_render laylearn_tasks
-  laylearn_report laylearn_runs laylearn_layered laylearn_compare laylearn_live laylearn_reproduce)
+# The room libraries (install.cmake's list, laylearn_core first) share one precompiled header.
+laylearn_precompile(HEADERS ${laylearn_pch_library} TARGETS ${laylearn_libraries})
 laylearn_precompile(HEADERS ${laylearn_pch_library} <CLI/CLI.hpp> TARGETS laylearn)
 
 if(LAYLEARN_BUILD_TESTS)
@@ -70,14 +69,6 @@ endif()
 if(LAYLEARN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
-  set(test_targets)
-  foreach(room core learn learners eval robot tasks layered report live cli)
-    if(TARGET ${room}_tests)
-      list(APPEND test_targets ${room}_tests)
-    endif()
-  endforeach()
-  laylearn_precompile(HEADERS ${laylearn_pch_library} <gtest/gtest.h> <gmock/gmock.h>
-                      TARGETS ${test_targets})
 endif()
 if(LAYLEARN_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -12,11 +12,16 @@ function(laylearn_add_tests room)
   gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+set(test_targets)
 foreach(room core learn learners eval robot tasks layered report live cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
     add_subdirectory(${room})
+    list(APPEND test_targets ${room}_tests)
   endif()
 endforeach()
+# The test executables share one precompiled header (cmake/precompiled_headers.cmake).
+laylearn_precompile(HEADERS ${laylearn_pch_library} <gtest/gtest.h> <gmock/gmock.h>
+                    TARGETS ${test_targets})
 
 # The body/physics seam (docs/architecture.md): MuJoCo's types and calls stay inside src/robot/;
 # every other room talks to the simulated robot through robot/'s interface.
