@@ -49,7 +49,7 @@ endif()
 set(LAYLEARN_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The rooms, in dependency order: a room only links rooms listed before it.
-foreach(room core learn eval robot tasks report runs layered compare live reproduce cli)
+foreach(room core field learn eval robot tasks report runs layered compare live reproduce cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${room}/CMakeLists.txt")
     add_subdirectory(src/${room})
   endif()

@@ -4,7 +4,7 @@
 # and the CMake package laylearnConfig.cmake with namespaced targets laylearn::<room>.
 include(CMakePackageConfigHelpers)
 
-set(laylearn_rooms core learn eval robot tasks report runs layered compare live reproduce)
+set(laylearn_rooms core field learn eval robot tasks report runs layered compare live reproduce)
 set(laylearn_libraries)
 foreach(room IN LISTS laylearn_rooms)
   set_target_properties(laylearn_${room} PROPERTIES EXPORT_NAME ${room})

@@ -44,7 +44,7 @@ set_target_properties(laylearn_python PROPERTIES
   OUTPUT_NAME _laylearn
   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(laylearn_python PRIVATE
-  laylearn_core laylearn_learn laylearn_eval laylearn_robot laylearn_render laylearn_tasks laylearn_runs laylearn_layered laylearn_compare
+  laylearn_core laylearn_field laylearn_learn laylearn_eval laylearn_robot laylearn_render laylearn_tasks laylearn_runs laylearn_layered laylearn_compare
   laylearn_report laylearn_reproduce
   laylearn_warnings)
 # pybind11's headers are system headers here: -Werror stays for the module's own code.

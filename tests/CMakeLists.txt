@@ -13,7 +13,7 @@ function(laylearn_add_tests room)
 endfunction()
 
 set(test_targets)
-foreach(room core learn learners eval robot tasks layered report live cli)
+foreach(room core field learn learners eval robot tasks layered report live cli)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
     add_subdirectory(${room})
     list(APPEND test_targets ${room}_tests)

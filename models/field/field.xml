@@ -15,8 +15,8 @@
     goals    0.60 wide, 0.30 deep, 0.30 high, openings in the end walls; yellow at +x, blue at -x
     beacons  six posts 0.10 across, 0.40 tall, outside the side walls at x = -2.20, 0, +2.20,
              y = +-1.70 (positions chosen here: the 2004 ones are unverified)
-  Geometry the localisation code relies on is repeated in src/robot/field_geometry.hpp; the
-  test field_geometry_world_test checks the two agree by casting rays.
+  Geometry the tasks rely on is repeated in src/field/geometry.hpp; the test
+  FieldModel.WallsInTheModelAreWhereFieldGeometrySaysTheyAre checks the two agree by casting rays.
 -->
 <mujoco model="field">
   <default>

@@ -16,8 +16,7 @@ add_library(laylearn_robot
   gait_file.cpp
   pose_filter.cpp
   walk_measure.cpp
-  # the senses and the field
-  field_geometry.cpp
+  # the senses
   ground_pose.cpp
   ball_estimate.cpp
   head_tracker.cpp

@@ -12,4 +12,4 @@ add_library(laylearn_tasks
   task_registry.cpp
   trace_store.cpp
   traversal_trace.cpp)
-target_link_libraries(laylearn_tasks PUBLIC laylearn_core laylearn_robot PRIVATE $<BUILD_INTERFACE:laylearn_warnings>)
+target_link_libraries(laylearn_tasks PUBLIC laylearn_core laylearn_robot PRIVATE laylearn_field $<BUILD_INTERFACE:laylearn_warnings>)

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "field/geometry.hpp"
 #include "robot/body_trace.hpp"
-#include "robot/field_geometry.hpp"
 #include "robot/walk_engine.hpp"
 #include "tasks/ball_under_robot.hpp"
 

@@ -1,1 +1,1 @@
-laylearn_add_tests(robot laylearn_robot laylearn_render)
+laylearn_add_tests(robot laylearn_robot laylearn_render laylearn_field)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "perception_test_support.hpp"
-#include "robot/field_geometry.hpp"
+#include "field/geometry.hpp"
 
 namespace laylearn {
 namespace {

@@ -1,4 +1,4 @@
-// The field model: its parts, and agreement between field.xml and field_geometry.hpp.
+// The field model: its parts, and agreement between field.xml and field/geometry.hpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include "perception_test_support.hpp"
-#include "robot/field_geometry.hpp"
+#include "field/geometry.hpp"
 
 namespace laylearn {
 namespace {
@@ -78,23 +78,6 @@ TEST(FieldModel, WallsInTheModelAreWhereFieldGeometrySaysTheyAre) {
     }
   }
   EXPECT_EQ(compared, 6 * 90);
-}
-
-TEST(FieldGeometry, DistanceToNearestWallMatchesHandWorkedPoints) {
-  EXPECT_NEAR(distance_to_nearest_wall_mm(0, 0), 1450.0, 1e-9);  // the side walls
-  EXPECT_NEAR(distance_to_nearest_wall_mm(2000, 0), std::hypot(200.0, 300.0), 1e-9);  // goal posts
-  EXPECT_NEAR(distance_to_nearest_wall_mm(1900, 1200), 50.0 / std::sqrt(2.0), 1e-9);  // corner
-  EXPECT_NEAR(distance_to_nearest_wall_mm(-1000, -1400), 50.0, 1e-9);
-  EXPECT_NEAR(distance_to_nearest_wall_mm(2400, 0), 100.0, 1e-9);  // inside a goal: its back wall
-}
-
-TEST(FieldGeometry, InsideFieldExcludesCornersAndIncludesGoals) {
-  EXPECT_TRUE(inside_field(0, 0));
-  EXPECT_TRUE(inside_field(2190, 900));
-  EXPECT_FALSE(inside_field(2190, 1440));  // in a corner triangle
-  EXPECT_TRUE(inside_field(2450, 250));    // in the yellow goal
-  EXPECT_FALSE(inside_field(2450, 350));   // in its side wall
-  EXPECT_FALSE(inside_field(0, 1500));
 }
 
 // models/scene.xml needs the robot file (branch `robot`); its own settings are checked here

@@ -1,4 +1,4 @@
-#include "robot/field_geometry.hpp"
+#include "field/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
-// The field's walls as seen from above, in millimetres, for the self-localisation helpers.
-// models/field/field.xml is the source of truth; field_geometry_world_test checks by ray
-// casting that the two agree.
+// The field's walls as seen from above, in millimetres: where a trial may place the robot and
+// the ball, and how near a wall a point is. models/field/field.xml is the source of truth;
+// FieldModel.WallsInTheModelAreWhereFieldGeometrySaysTheyAre (tests/robot/field_world_test.cpp)
+// checks by ray casting that the two agree. Plain geometry: no robot, no MuJoCo.
 #pragma once
 
 #include <array>

@@ -1,0 +1,1 @@
+laylearn_add_tests(field laylearn_field)
