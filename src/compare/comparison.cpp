@@ -7,14 +7,15 @@
 #include <streambuf>
 #include <string>
 
+#include "compare/comparison_measure.hpp"
+#include "compare/comparison_plot.hpp"
+#include "compare/comparison_report.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
+#include "core/output_directory.hpp"
 #include "eval/measurement.hpp"
-#include "compare/comparison_measure.hpp"
-#include "compare/comparison_plot.hpp"
 #include "report/gnuplot.hpp"
-#include "compare/comparison_report.hpp"
 #include "runs/learning_observer.hpp"
 #include "runs/learning_run.hpp"
 #include "tasks/task_registry.hpp"
@@ -77,13 +78,8 @@ fs::path measure_file(const fs::path& out, const std::string& name, int seed) {
 }
 
 void check_output_directory(const CompareRequest& r, const ComparePlan& plan) {
-  std::error_code ec;
-  const std::string out = r.out.string();
   if (r.resume) {
-    if (!fs::is_directory(r.out, ec) || !fs::exists(plan_file(r.out), ec)) {
-      throw InputError(out, "--resume", "a comparison directory to continue",
-                       "no comparison-plan.yaml there");
-    }
+    check_resume_directory(r.out, "comparison", plan_file(r.out));
     const ConfigNode saved = ConfigNode::load_file(plan_file(r.out).string());
     const std::string difference = first_config_difference(saved.yaml(), plan.to_yaml());
     if (!difference.empty()) {
@@ -94,18 +90,7 @@ void check_output_directory(const CompareRequest& r, const ComparePlan& plan) {
     }
     return;
   }
-  if (!fs::exists(r.out, ec)) return;
-  if (!fs::is_directory(r.out, ec)) {
-    throw InputError(out, "--out", "a new or empty directory", "a file that is not a directory");
-  }
-  if (fs::exists(plan_file(r.out), ec)) {
-    throw InputError(out, "--out",
-                     "a new or empty directory (add --resume to continue the comparison in it)",
-                     "a directory that already holds a comparison");
-  }
-  if (!fs::is_empty(r.out, ec)) {
-    throw InputError(out, "--out", "a new or empty directory", "a directory holding other files");
-  }
+  check_new_output_directory(r.out, "comparison", {plan_file(r.out)});
 }
 
 std::string read_text(const fs::path& p) {

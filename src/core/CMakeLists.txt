@@ -8,6 +8,7 @@ add_library(laylearn_core
   excerpt.cpp
   format.cpp
   jsonl_log.cpp
+  output_directory.cpp
   parameter_space.cpp
   policy_file.cpp
   prefixed_lines.cpp

@@ -13,16 +13,17 @@
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
+#include "core/output_directory.hpp"
 #include "core/policy_file.hpp"
 #include "core/prefixed_lines.hpp"
+#include "core/sha256.hpp"
 #include "eval/backend.hpp"
 #include "eval/measurement.hpp"
-#include "tasks/task_registry.hpp"
 #include "eval/robot_pool.hpp"
 #include "runs/checkpoint.hpp"
 #include "runs/learning_observer.hpp"
 #include "runs/learning_run.hpp"
-#include "core/sha256.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace laylearn {
 namespace fs = std::filesystem;
@@ -44,21 +45,7 @@ Manifest fresh_manifest(const Experiment& e) {
 }
 
 void check_new_stack_directory(const StackDirectory& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir.root, ec)) return;
-  if (!fs::is_directory(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--out", "a new or empty directory",
-                     "a file that is not a directory");
-  }
-  if (fs::exists(dir.experiment(), ec) || fs::exists(dir.manifest(), ec)) {
-    throw InputError(dir.root.string(), "--out",
-                     "a new or empty directory (add --resume to continue the stack in it)",
-                     "a directory that already holds a stack run");
-  }
-  if (!fs::is_empty(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--out", "a new or empty directory",
-                     "a directory holding other files");
-  }
+  check_new_output_directory(dir.root, "stack run", {dir.experiment(), dir.manifest()});
 }
 
 // How to leave a stack that cannot be resumed, for the end of a refusal.
@@ -210,12 +197,8 @@ std::string stale_text(const Staleness& st) {
 Manifest check_resumable_stack(const StackDirectory& dir, const YAML::Node& resolved,
                                const Experiment& e, bool relearn, std::ostream& progress,
                                Staleness& stale) {
+  check_resume_directory(dir.root, "stack run", dir.experiment());
   std::error_code ec;
-  if (!fs::is_directory(dir.root, ec) || !fs::exists(dir.experiment(), ec)) {
-    throw InputError(
-        dir.root.string(), "--resume", "a stack run directory to resume",
-        fs::is_directory(dir.root, ec) ? "no experiment.yaml in it" : "no such directory");
-  }
   const ConfigNode saved = ConfigNode::load_file(dir.experiment().string());
   std::optional<Manifest> recorded;
   if (fs::exists(dir.manifest(), ec)) recorded = read_manifest(dir.manifest());

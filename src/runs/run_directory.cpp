@@ -12,9 +12,10 @@
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
 #include "core/jsonl_log.hpp"
+#include "core/output_directory.hpp"
+#include "core/sha256.hpp"
 #include "runs/learn_config.hpp"
 #include "runs/run_logs.hpp"
-#include "core/sha256.hpp"
 
 namespace laylearn {
 namespace fs = std::filesystem;
@@ -92,31 +93,7 @@ void check_prefix_digest(const fs::path& log, const std::string& text, const Log
 }  // namespace
 
 void check_new_run_directory(const RunDirectory& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir.root, ec)) {
-    // It will be made: its nearest existing ancestor must be a folder.
-    fs::path p = fs::absolute(dir.root, ec).parent_path();
-    while (!p.empty() && p != p.root_path() && !fs::exists(p, ec)) p = p.parent_path();
-    if (!fs::is_directory(p, ec)) {
-      throw InputError(dir.root.string(), "--out", "a directory that can be made",
-                       quote_input(p.string(), 300) + " in its path, which is not a directory");
-    }
-    return;
-  }
-  if (!fs::is_directory(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--out", "a new or empty directory",
-                     "a file that is not a directory");
-  }
-  if (fs::exists(dir.config(), ec) || fs::exists(dir.checkpoint(), ec) ||
-      fs::exists(dir.iterations(), ec)) {
-    throw InputError(dir.root.string(), "--out",
-                     "a new or empty directory (add --resume to continue the run in it)",
-                     "a directory that already holds a run");
-  }
-  if (!fs::is_empty(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--out", "a new or empty directory",
-                     "a directory holding other files");
-  }
+  check_new_output_directory(dir.root, "run", {dir.config(), dir.checkpoint(), dir.iterations()});
 }
 
 namespace {
@@ -145,11 +122,8 @@ void remove_unstarted_run(const RunDirectory& dir) {
 Checkpoint check_resumable_run(const RunDirectory& dir, const YAML::Node& resolved,
                                const std::string& layer, const ParameterSpace& space,
                                Learner& learner, const std::vector<std::string>& input_settings) {
+  check_resume_directory(dir.root, "run", dir.config());
   std::error_code ec;
-  if (!fs::is_directory(dir.root, ec)) {
-    throw InputError(dir.root.string(), "--resume", "a run directory to resume",
-                     "no such directory");
-  }
   const ConfigNode saved = ConfigNode::load_file(dir.config().string());
   const std::string difference = first_config_difference(saved.yaml(), resolved, input_settings);
   if (!difference.empty()) {
