@@ -11,6 +11,7 @@ add_executable(laylearn
   robot_command.cpp
   robot_serve_command.cpp
   run_command.cpp
+  shared_options.cpp
   version_command.cpp
   video_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

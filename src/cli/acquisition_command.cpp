@@ -11,8 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/seed_option.hpp"
+#include "cli/shared_options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
@@ -20,13 +21,12 @@
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/stats.hpp"
-#include "cli/backend_options.hpp"
 #include "eval/measurement.hpp"
-#include "tasks/task_registry.hpp"
 #include "robot/gait_file.hpp"
 #include "robot/perception_config.hpp"
 #include "tasks/acquisition_summary.hpp"
 #include "tasks/ball_acquisition.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace laylearn::cli {
 namespace {
@@ -191,11 +191,8 @@ void add_acquisition_commands(CLI::App& app) {
   cmd->add_option("--trials", o->trials, "Number of trials (run as evaluations of 12)")
       ->required()
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--seed", o->seed,
-                  "Seed (evaluation j uses Seed(K).child(\"evaluate\").child(j))")
-      ->check(seed_range());
-  cmd->add_option("--robots", o->robots, "Robots evaluating in parallel")
-      ->check(robots_range());
+  add_seed_option(*cmd, o->seed, "Seed (evaluation j uses Seed(K).child(\"evaluate\").child(j))");
+  add_robots_option(*cmd, o->robots, "Robots evaluating in parallel");
   cmd->add_option("--mode", o->mode,
                   "continuous (trials follow on) or reset (placed anew each trial)")
       ->check(CLI::IsMember({"continuous", "reset"}));

@@ -6,8 +6,8 @@
 
 #include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/seed_option.hpp"
 #include "cli/live_option.hpp"
+#include "cli/shared_options.hpp"
 #include "compare/comparison.hpp"
 
 namespace laylearn::cli {
@@ -18,12 +18,11 @@ void add_compare_command(CLI::App& app) {
       "Compare learners on one layer: the same trial budget and seeds for each, final scores on "
       "the same fresh trials, curves, intervals (docs/comparison.md)");
   struct Options {
-    std::string config, learners, out, learners_config;
+    std::string config, learners, learners_config;
     int seeds = 0;
     std::optional<std::int64_t> budget_trials;
-    std::optional<int> robots, final_trials, curve_trials, measure_blocks;
-    bool resume = false;
-    BackendOverride backend;
+    std::optional<int> final_trials, curve_trials, measure_blocks;
+    RunFlags run;
     LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
@@ -35,12 +34,12 @@ void add_compare_command(CLI::App& app) {
                   "Learners to compare, comma-separated (e.g. policy_gradient,cmaes)")
       ->required();
   cmd->add_option("--seeds", opt->seeds, "Runs per learner, seeds 1..N")->required();
-  cmd->add_option("--out", opt->out, "The comparison directory to create (or continue)")
-      ->required();
+  add_run_flags(*cmd, opt->run,
+                {.out = "The comparison directory to create (or, with --resume, continue)",
+                 .kept = "comparison",
+                 .seed = {}});
   cmd->add_option("--budget-trials", opt->budget_trials,
                   "Learning trials per run (default: the config's budget.trials)");
-  cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
-      ->check(robots_range());
   cmd->add_option("--final-trials", opt->final_trials,
                   "Fresh trials scoring each final recommendation (default: `final_trials`)");
   cmd->add_option("--curve-trials", opt->curve_trials,
@@ -50,40 +49,39 @@ void add_compare_command(CLI::App& app) {
                   "starting afresh (default: one evaluation of them all)");
   cmd->add_option("--learners-config", opt->learners_config,
                   "A YAML list of learner settings ({name: LEARNER, ...}), used for those named");
-  cmd->add_flag("--resume", opt->resume, "Continue the interrupted comparison in --out");
-  add_backend_options(*cmd, opt->backend);
   add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
     CompareRequest request{.config = opt->config,
                            .learners = split_learner_list(opt->learners),
                            .seeds = opt->seeds,
-                           .out = opt->out,
+                           .out = opt->run.out,
                            .budget_trials = opt->budget_trials,
-                           .robots = opt->robots,
+                           .robots = opt->run.robots,
                            .final_trials = opt->final_trials,
                            .curve_trials = opt->curve_trials,
                            .measure_blocks = opt->measure_blocks,
                            .learners_config = std::nullopt,
-                           .resume = opt->resume,
-                           .backend = opt->backend};
+                           .resume = opt->run.resume,
+                           .backend = opt->run.backend};
     if (!opt->learners_config.empty()) request.learners_config = opt->learners_config;
     // Under mpirun every rank runs this command: rank 0 compares, the others are robots.
     bool served = false;
     const std::unique_ptr<MpiSession> mpi = start_mpi(served);
     if (served) return;
-    LiveViewOptions live{.page = std::filesystem::path(opt->out) / "live.html",
+    LiveViewOptions live{.page = std::filesystem::path(opt->run.out) / "live.html",
                          .title = "laylearn compare " + opt->config,
-                         .note = "Each finished run is then measured on fresh trials "
-                                 "(comparison.md is rewritten as each learner finishes).",
+                         .note =
+                             "Each finished run is then measured on fresh trials "
+                             "(comparison.md is rewritten as each learner finishes).",
                          .runs = {},
                          .trace = false,
                          .refresh_seconds = 5};
     // The runs' folders as comparison.hpp names them: runs/<learner>/seed-<k>.
     for (const std::string& l : request.learners) {
       for (int seed = 1; seed <= request.seeds; ++seed) {
-        live.runs.push_back({std::filesystem::path(opt->out) / "runs" / l /
-                                 ("seed-" + std::to_string(seed)),
-                             l + " seed " + std::to_string(seed)});
+        live.runs.push_back(
+            {std::filesystem::path(opt->run.out) / "runs" / l / ("seed-" + std::to_string(seed)),
+             l + " seed " + std::to_string(seed)});
       }
     }
     with_live_view(opt->live, std::move(live),

@@ -9,17 +9,17 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/seed_option.hpp"
+#include "cli/shared_options.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
-#include "cli/backend_options.hpp"
 #include "eval/measurement.hpp"
-#include "tasks/task_registry.hpp"
 #include "robot/body_trace.hpp"
 #include "robot/gait_file.hpp"
 #include "robot/walk_measure.hpp"
 #include "tasks/gait_traversal.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace laylearn::cli {
 
@@ -134,7 +134,8 @@ void add_gait_commands(CLI::App& app) {
   auto* walk_cmd = gait->add_subcommand("walk", "Walk a gait on a flat carpet and measure it");
   walk_cmd->add_option("--gait", w->gait, "Gait file (docs/policy-file.md)")->required();
   walk_cmd->add_option("--seconds", w->seconds, "Simulated seconds")->capture_default_str();
-  walk_cmd->add_option("--seed", w->seed, "Seed of the small perturbation of the start")->capture_default_str();
+  add_seed_option(*walk_cmd, w->seed, "Seed of the small perturbation of the start")
+      ->capture_default_str();
   walk_cmd->add_option("--forward", w->forward, "Forward command in [-1, 1]")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
   walk_cmd->add_option("--turn", w->turn, "Turn command in [-1, 1] (+ left)")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
   walk_cmd->add_flag("--json", w->json, "Print JSON");
@@ -144,8 +145,8 @@ void add_gait_commands(CLI::App& app) {
   auto* trav = gait->add_subcommand("traverse", "Time a gait over traversals between landmarks (the gait task's own measurement)");
   trav->add_option("--gait", t->gait, "Gait file (docs/policy-file.md)")->required();
   trav->add_option("--traversals", t->traversals, "Number of timed traversals")->capture_default_str();
-  trav->add_option("--seed", t->seed, "Seed of the traversals")->capture_default_str();
-  trav->add_option("--robots", t->robots, "Robots walking at once")->check(robots_range())->capture_default_str();
+  add_seed_option(*trav, t->seed, "Seed of the traversals")->capture_default_str();
+  add_robots_option(*trav, t->robots, "Robots walking at once")->capture_default_str();
   trav->add_option("--trace", t->trace, "Write a JSONL trace, one line per camera frame (docs/report.md)");
   trav->add_option("--trace-bodies", t->trace_bodies,
                    "With --trace: every body's pose and the model's geometry, for the 3D replay "

@@ -6,7 +6,7 @@
 #include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/live_option.hpp"
-#include "cli/seed_option.hpp"
+#include "cli/shared_options.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
 #include "runs/learning_run.hpp"
@@ -19,12 +19,9 @@ void add_learn_command(CLI::App& app) {
       "Learn one layer's policy: the config names the task, parameter space, learner, "
       "trials per policy and budget (docs/configs.md)");
   struct Options {
-    std::string config, out;
-    std::optional<std::uint64_t> seed;
-    std::optional<int> robots;
+    std::string config;
+    RunFlags run;
     std::optional<std::string> gait;
-    bool resume = false;
-    BackendOverride backend;
     LiveFlags live;
   };
   auto opt = std::make_shared<Options>();
@@ -32,25 +29,21 @@ void add_learn_command(CLI::App& app) {
                   "The learn config (YAML). A config naming backend.command is code: learn runs "
                   "that command through /bin/sh (it prints it first)")
       ->required();
-  cmd->add_option("--out", opt->out, "The run directory to create (or, with --resume, continue)")
-      ->required();
-  cmd->add_option("--seed", opt->seed, "The run seed (overrides the config's `seed`)")
-      ->check(seed_range());
-  cmd->add_option("--robots", opt->robots, "Robots evaluating in parallel (overrides `robots`)")
-      ->check(robots_range());
+  add_run_flags(*cmd, opt->run,
+                {.out = "The run directory to create (or, with --resume, continue)",
+                 .kept = "run",
+                 .seed = "The run seed (overrides the config's `seed`)"});
   cmd->add_option("--gait", opt->gait,
                   "The gait file the task walks on (overrides the task's `gait`; for tasks that "
                   "have one, such as ball_acquisition)");
-  cmd->add_flag("--resume", opt->resume, "Continue the interrupted run in --out");
-  add_backend_options(*cmd, opt->backend);
   add_live_flags(cmd, opt->live, "DIR/");
   cmd->callback([opt] {
     LearnRequest request{.config = opt->config,
-                         .out = opt->out,
-                         .seed = opt->seed,
-                         .robots = opt->robots,
-                         .resume = opt->resume,
-                         .backend = opt->backend,
+                         .out = opt->run.out,
+                         .seed = opt->run.seed,
+                         .robots = opt->run.robots,
+                         .resume = opt->run.resume,
+                         .backend = opt->run.backend,
                          .gait = opt->gait};
     // Under mpirun every rank runs this command: rank 0 learns, the others are robots.
     bool served = false;
@@ -58,7 +51,7 @@ void add_learn_command(CLI::App& app) {
     if (served) return;
     LearnSummary s;
     with_live_view(opt->live,
-                   {.page = std::filesystem::path(opt->out) / "live.html",
+                   {.page = std::filesystem::path(opt->run.out) / "live.html",
                     .title = "laylearn learn " + opt->config,
                     .note = {},
                     .runs = {},

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/shared_options.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
@@ -163,8 +164,7 @@ void add_robot_commands(CLI::App& app) {
   auto seconds = std::make_shared<double>(10.0);
   auto seed = std::make_shared<std::uint64_t>(0);
   s->add_option("--seconds", *seconds, "Simulated seconds")->capture_default_str();
-  s->add_option("--seed", *seed, "Seed of the small perturbation of the start")
-      ->capture_default_str();
+  add_seed_option(*s, *seed, "Seed of the small perturbation of the start")->capture_default_str();
   s->callback([scene, json, seconds, seed] { stand(*scene, *seconds, *seed, *json); });
 }
 

@@ -39,6 +39,28 @@ TEST_F(GaitCommand, TraverseIsTheSameWithOneOrTwoRobots) {
   EXPECT_GT(j.at("robot_seconds").get<double>(), 4 * 1600.0 / 350.0);
 }
 
+// Every command's --seed has the range of a config's seed (cli/shared_options.hpp): the gait and
+// robot commands once took any text CLI11 could wrap into a std::uint64_t ("-1").
+TEST_F(GaitCommand, EveryCommandsSeedIsRefusedOutsideTheConfigsRange) {
+  const std::vector<std::vector<std::string>> commands = {
+      {"gait", "walk", "--gait", kInitial, "--seconds", "1"},
+      {"gait", "traverse", "--gait", kInitial, "--traversals", "1"},
+      {"acquisition", "evaluate", "--gait", kInitial, "--trials", "1"},
+      {"robot", "stand", "--seconds", "1"}};
+  for (const auto& command : commands) {
+    for (const char* seed : {"-1", "18446744073709551615"}) {
+      auto args = command;
+      args.insert(args.end(), {"--seed", seed});
+      const Finished f = run_program(args, (dir_ / "seed").string());
+      EXPECT_EQ(f.status, 2) << command[0] << " " << command[1] << " --seed " << seed << ": "
+                             << f.err;
+      EXPECT_NE(f.err.find("expected a whole number from 0 to 9223372036854775807"),
+                std::string::npos)
+          << command[0] << " " << command[1] << ": " << f.err;
+    }
+  }
+}
+
 TEST_F(GaitCommand, RefusesBadGaitFilesWithStatusTwo) {
   const std::string text = read(kInitial);
   struct Case {
