@@ -20,6 +20,7 @@
 #include "robot/walk_measure.hpp"
 #include "tasks/gait_traversal.hpp"
 #include "tasks/task_registry.hpp"
+#include "tasks/traversal_summary.hpp"
 
 namespace laylearn::cli {
 
@@ -102,27 +103,24 @@ void traverse(const TraverseOptions& o) {
     if (!trace_out) throw std::runtime_error("could not write " + trace_tmp.string());
     std::filesystem::rename(trace_tmp, *o.trace);
   }
-  nlohmann::json speeds = nlohmann::json::array();
-  double sum = 0, robot_s = 0;
-  int falls = 0;
+  TraversalSummary summary;
+  double robot_s = 0;
   for (const auto& r : results) {
-    for (const auto& t : r.trials) {
-      speeds.push_back(t.value);
-      sum += t.value;
-      falls += t.detail.value("fell", false) ? 1 : 0;
-    }
+    for (const auto& t : r.trials) summary.add(t);
     robot_s += r.robot_seconds;
   }
-  const nlohmann::json out = {{"speed_mm_s_mean", sum / static_cast<double>(speeds.size())},
-                              {"speeds_mm_s", speeds},
+  const long falls = summary.falls;
+  const nlohmann::json out = {{"speed_mm_s_mean", summary.mean_speed_mm_s()},
+                              {"speeds_mm_s", summary.speeds_mm_s},
                               {"falls", falls},
                               {"robot_seconds", robot_s}};
   if (o.json) {
     std::cout << out.dump() << "\n";
     return;
   }
-  std::cout << speeds.size() << " traversals: mean " << out["speed_mm_s_mean"].get<double>() << " mm/s, "
-            << falls << " falls, " << robot_s << " s of robot time\n";
+  std::cout << summary.speeds_mm_s.size() << " traversals: mean "
+            << out["speed_mm_s_mean"].get<double>() << " mm/s, " << falls << " falls, " << robot_s
+            << " s of robot time\n";
 }
 
 }  // namespace

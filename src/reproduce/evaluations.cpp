@@ -11,6 +11,7 @@
 #include "eval/measurement.hpp"
 #include "runs/progress_estimate.hpp"
 #include "tasks/acquisition_summary.hpp"
+#include "tasks/traversal_summary.hpp"
 
 namespace laylearn {
 namespace fs = std::filesystem;
@@ -49,17 +50,10 @@ ojson result_line(const PlannedEvaluation& e, const std::vector<TrialOutcome>& t
   double robot_seconds = 0;
   for (const TrialOutcome& t : trials) robot_seconds += t.robot_seconds;
   if (e.kind == EvaluationKind::speed) {
-    ojson speeds = ojson::array();
-    double sum = 0;
-    long falls = 0;
-    for (const TrialOutcome& t : trials) {
-      speeds.push_back(t.value);
-      sum += t.value;
-      falls += t.detail.value("fell", false) ? 1 : 0;
-    }
-    line["speed_mm_s"] = sum / static_cast<double>(trials.size());
-    line["speeds_mm_s"] = speeds;
-    line["falls"] = falls;
+    const TraversalSummary sum = TraversalSummary::of(trials);
+    line["speed_mm_s"] = sum.mean_speed_mm_s();
+    line["speeds_mm_s"] = sum.speeds_mm_s;
+    line["falls"] = sum.falls;
   } else {
     const AcquisitionSummary sum = AcquisitionSummary::of(trials);
     line["successes"] = sum.successes;

@@ -11,5 +11,6 @@ add_library(laylearn_tasks
   shifted_quadratic.cpp
   task_registry.cpp
   trace_store.cpp
+  traversal_summary.cpp
   traversal_trace.cpp)
 target_link_libraries(laylearn_tasks PUBLIC laylearn_core laylearn_robot PRIVATE laylearn_field $<BUILD_INTERFACE:laylearn_warnings>)
