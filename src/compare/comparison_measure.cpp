@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/jsonl_log.hpp"
 #include "core/policy_file.hpp"
+#include "core/run_log_records.hpp"
 #include "eval/measurement.hpp"
 
 namespace laylearn {
@@ -24,29 +25,19 @@ RunTrace read_run_trace(const std::filesystem::path& file, const ParameterSpace&
   RunTrace trace;
   CurveSample at;
   // The one rule (core/jsonl_log.hpp): a torn last line, from a run killed mid-line, is not read.
-  for_each_jsonl_object<nlohmann::json>(
+  for_each_jsonl_object<nlohmann::ordered_json>(
       text, file.string(), "an iteration record (docs/run-directory.md)",
-      [&](nlohmann::json&& j, std::int64_t n) {
+      [&](nlohmann::ordered_json&& j, std::int64_t n) {
         const std::string where = file.string() + ":" + std::to_string(n);
-        if (!j.contains("next_base") || !j.contains("policies") || !j["policies"].is_array()) {
-          throw InputError(where, "", "an iteration record (docs/run-directory.md)",
-                           "something else");
-        }
+        const IterationRecord r = IterationRecord::from_json(j, where);
         if (n == 1) {
-          if (!j.contains("base")) throw InputError(where, "base", "the first base policy", "none");
-          trace.recommendations.push_back(space.from_json(j["base"], where + " base"));
+          trace.recommendations.push_back(space.from_json(r.base, where + " base"));
           trace.points.push_back(at);
         }
-        for (const auto& policy : j["policies"]) {
-          double seconds = 0;  // summed per policy, then over policies, as run_learning does
-          for (const auto& t : policy.at("trials")) {
-            seconds += t.at("robot_seconds").get<double>();
-            ++at.trials;
-          }
-          at.robot_seconds += seconds;
-        }
+        at.trials += r.trials();
+        r.add_robot_seconds(at.robot_seconds);
         at.iteration = n;
-        trace.recommendations.push_back(space.from_json(j["next_base"], where + " next_base"));
+        trace.recommendations.push_back(space.from_json(r.next_base, where + " next_base"));
         trace.points.push_back(at);
       });
   if (trace.recommendations.empty()) {

@@ -14,6 +14,7 @@ add_library(laylearn_core
   prefixed_lines.cpp
   stop_request.cpp
   rng.cpp
+  run_log_records.cpp
   seed.cpp
   sha256.cpp
   stats.cpp

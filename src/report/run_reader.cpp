@@ -9,9 +9,10 @@
 
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
-#include "core/jsonl_log.hpp"
 #include "core/excerpt.hpp"
 #include "core/format.hpp"
+#include "core/jsonl_log.hpp"
+#include "core/run_log_records.hpp"
 
 namespace laylearn {
 namespace fs = std::filesystem;
@@ -25,10 +26,24 @@ std::vector<json> read_jsonl(const fs::path& file) {
   return read_jsonl_objects(file, "a JSON object");
 }
 
-std::vector<double> trial_values(const json& trials) {
+std::vector<double> trial_values(const LoggedPolicy& policy) {
   std::vector<double> v;
-  for (const json& t : trials) v.push_back(t.at("value").get<double>());
+  for (const LoggedTrial& t : policy.trials) v.push_back(t.value);
   return v;
+}
+
+// iterations.jsonl's records, by the same rule (none for a missing log).
+std::vector<IterationRecord> read_iterations(const fs::path& file) {
+  std::vector<IterationRecord> records;
+  if (!fs::exists(file)) return records;
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for_each_jsonl_object<nlohmann::ordered_json>(
+      text, file.string(), "an iteration record (docs/run-directory.md)",
+      [&](nlohmann::ordered_json&& j, std::int64_t n) {
+        records.push_back(IterationRecord::from_json(j, file.string() + ":" + std::to_string(n)));
+      });
+  return records;
 }
 
 // Every boolean of the trials' detail, counted (a trial without the flag counts as false),
@@ -121,38 +136,33 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
     }
     r.status = "finished";
   }
-  for (const json& it : read_jsonl(layer_dir / "iterations.jsonl")) {
-    const json& policies = it.at("policies");
+  for (const IterationRecord& it : read_iterations(layer_dir / "iterations.jsonl")) {
     CurvePoint p;
-    p.iteration = it.at("iteration").get<long>();
+    p.iteration = static_cast<long>(it.iteration);
     std::vector<double> values;
-    for (const json& pol : policies) {
-      if (pol.at("values") == it.at("base")) {
-        p.source = "base";
-        p.score = pol.at("score").get<double>();
-        values = trial_values(pol.at("trials"));
-        break;
-      }
-    }
-    if (p.source.empty() && !policies.empty()) {
+    if (const LoggedPolicy* base = it.base_policy()) {
+      p.source = "base";
+      p.score = base->score;
+      values = trial_values(*base);
+    } else if (!it.policies.empty()) {
       p.source = "batch mean";
       double sum = 0;
-      for (const json& pol : policies) {
-        sum += pol.at("score").get<double>();
-        const auto v = trial_values(pol.at("trials"));
+      for (const LoggedPolicy& pol : it.policies) {
+        sum += pol.score;
+        const auto v = trial_values(pol);
         values.insert(values.end(), v.begin(), v.end());
       }
-      p.score = sum / static_cast<double>(policies.size());
+      p.score = sum / static_cast<double>(it.policies.size());
     }
     p.trials = static_cast<long>(values.size());
     p.ci95 = interval95(values, r.binary);
     r.curve.push_back(p);
     if (r.status != "finished") {
       r.iterations = p.iteration + 1;
-      for (const json& pol : policies) {
-        for (const json& t : pol.at("trials")) {
+      for (const LoggedPolicy& pol : it.policies) {
+        for (const LoggedTrial& t : pol.trials) {
           ++r.trials;
-          r.robot_seconds += t.at("robot_seconds").get<double>();
+          r.robot_seconds += t.robot_seconds;
         }
       }
     }

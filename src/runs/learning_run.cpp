@@ -8,23 +8,24 @@
 #include <iomanip>
 #include <sstream>
 
-#include "core/stop_request.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/format.hpp"
+#include "core/jsonl_log.hpp"
 #include "core/policy_file.hpp"
+#include "core/run_log_records.hpp"
 #include "core/seed.hpp"
+#include "core/sha256.hpp"
+#include "core/stop_request.hpp"
 #include "eval/backend.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/robot_pool.hpp"
+#include "learn/registry.hpp"
 #include "runs/checkpoint.hpp"
-#include "core/jsonl_log.hpp"
 #include "runs/learn_config.hpp"
 #include "runs/learning_observer.hpp"
 #include "runs/progress_estimate.hpp"
 #include "runs/run_directory.hpp"
-#include "core/sha256.hpp"
-#include "learn/registry.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn {
@@ -53,43 +54,45 @@ ojson in_space_order(const ParameterSpace& space, const nlohmann::json& v) {
   return out;
 }
 
-ojson outcome_json(const TrialOutcome& t) {
-  return {{"value", t.value},
-          {"robot_seconds", t.robot_seconds},
-          {"detail", ojson(t.detail)}};
+LoggedTrial logged(const TrialOutcome& t) {
+  return {.value = t.value, .robot_seconds = t.robot_seconds, .detail = ojson(t.detail)};
 }
 
-std::string trial_line(const ojson& iteration, std::size_t policy, int trial,
+// A line of trials.jsonl; `iteration` none for the final evaluation.
+std::string trial_line(std::optional<std::int64_t> iteration, std::size_t policy, int trial,
                        const TrialOutcome& t) {
-  ojson j = {{"iteration", iteration}, {"policy", policy}, {"trial", trial}};
-  const ojson outcome = outcome_json(t);
-  for (const auto& [k, v] : outcome.items()) j[k] = v;
-  return j.dump();
+  return TrialRecord{.iteration = iteration,
+                     .policy = static_cast<std::int64_t>(policy),
+                     .trial = trial,
+                     .outcome = logged(t)}
+      .to_json()
+      .dump();
 }
 
 // Everything needed to recompute the update from the log alone (docs/run-directory.md).
-ojson iteration_record(std::int64_t i, const Learner& learner, const ParameterSpace& space,
-                       const Policy& base, std::span<const Candidate> batch,
-                       std::span<const EvalResult> results) {
-  ojson r = {{"iteration", i},
-             {"learner", learner.name()},
-             {"base", named(space, base)},
-             {"increments", in_space_order(space, space.increments_json())},
-             {"bounds", in_space_order(space, space.bounds_json())}};
-  const ojson settings = learner.settings();
-  for (const auto& [k, v] : settings.items()) r[k] = v;
-  ojson policies = ojson::array();
+IterationRecord iteration_record(std::int64_t i, const Learner& learner,
+                                 const ParameterSpace& space, const Policy& base,
+                                 std::span<const Candidate> batch,
+                                 std::span<const EvalResult> results) {
+  IterationRecord r{.iteration = i,
+                    .learner = learner.name(),
+                    .base = named(space, base),
+                    .increments = in_space_order(space, space.increments_json()),
+                    .bounds = in_space_order(space, space.bounds_json()),
+                    .settings = learner.settings(),
+                    .policies = {},
+                    .next_base = named(space, learner.recommend())};
   for (std::size_t p = 0; p < batch.size(); ++p) {
-    ojson entry = {{"values", named(space, batch[p].values)}};
-    for (const auto& [k, v] : batch[p].annotations.items()) entry[k] = in_space_order(space, v);
-    entry["score"] = results[p].score;
-    ojson trials = ojson::array();
-    for (const TrialOutcome& t : results[p].trials) trials.push_back(outcome_json(t));
-    entry["trials"] = trials;
-    policies.push_back(entry);
+    LoggedPolicy entry{.values = named(space, batch[p].values),
+                       .annotations = ojson::object(),
+                       .score = results[p].score,
+                       .trials = {}};
+    for (const auto& [k, v] : batch[p].annotations.items()) {
+      entry.annotations[k] = in_space_order(space, v);
+    }
+    for (const TrialOutcome& t : results[p].trials) entry.trials.push_back(logged(t));
+    r.policies.push_back(std::move(entry));
   }
-  r["policies"] = policies;
-  r["next_base"] = named(space, learner.recommend());
   return r;
 }
 
@@ -264,7 +267,8 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
       if (!base_score && batch[p].values == base) base_score = results[p].score;
     }
     learner->tell(told);
-    iterations_log.append(iteration_record(i, *learner, config.space, base, batch, results).dump());
+    iterations_log.append(
+        iteration_record(i, *learner, config.space, base, batch, results).to_json().dump());
     append_timing(timings_log, {{"iteration", i}, {"wall_seconds", seconds_since(t0)}});
     iterations_log.sync();
     trials_log.sync();
@@ -297,7 +301,7 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
   const EvalResult final_result = evaluator.evaluate(
       std::span(&final_job, 1), [&](std::size_t, int trial, const TrialOutcome& o) {
         throw_if_stop_requested();
-        trials_log.append(trial_line("final", 0, trial, o));
+        trials_log.append(trial_line(std::nullopt, 0, trial, o));
       })[0];
   trials_log.sync();
   append_timing(timings_log, {{"final", true}, {"wall_seconds", seconds_since(t0)}});

@@ -4,15 +4,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/rng.hpp"
-#include "runs/learn_config.hpp"
+#include "core/run_log_records.hpp"
 #include "learn/policy_gradient.hpp"
 #include "run_fixture.hpp"
+#include "runs/learn_config.hpp"
 #include "tasks/benchmark_tasks.hpp"
 
 namespace laylearn {
@@ -136,6 +138,64 @@ TEST_F(LearningRun, EachIterationLogsExactlyTheFieldsNeededToRecomputeIt) {
                                              policy_gradient_adjustment(signs, scores), settings);
     EXPECT_EQ(space.to_json(next), r["next_base"]) << "iteration " << i;
     previous_next = r["next_base"];
+  }
+}
+
+// The logs' one schema (core/run_log_records.hpp): every line the run wrote reads back into its
+// record and writes out as the same bytes, so the writer and the readers cannot drift apart.
+TEST_F(LearningRun, EveryLogLineIsItsRecordWrittenOut) {
+  run(kConfig, "out");
+  const auto each_line = [](const std::string& text, const auto& check) {
+    std::istringstream in(text);
+    int n = 0;
+    for (std::string line; std::getline(in, line); ++n) check(line, n);
+    return n;
+  };
+  const int iterations =
+      each_line(read(dir_ / "out/iterations.jsonl"), [](const std::string& line, int n) {
+        const IterationRecord r = IterationRecord::parse(line, "iterations.jsonl");
+        EXPECT_EQ(r.iteration, n);
+        EXPECT_EQ(r.learner, "policy_gradient");
+        EXPECT_EQ(r.policies.size(), 5u);
+        ASSERT_NE(r.base_policy(), nullptr);  // the policy gradient evaluates its base
+        EXPECT_EQ(r.to_json().dump(), line);
+      });
+  EXPECT_EQ(iterations, 8);
+  int finals = 0;
+  const int trials = each_line(read(dir_ / "out/trials.jsonl"), [&](const std::string& line, int) {
+    const TrialRecord r = TrialRecord::parse(line, "trials.jsonl");
+    finals += r.final();
+    EXPECT_EQ(r.outcome.robot_seconds, 2.0);
+    EXPECT_EQ(r.to_json().dump(), line);
+  });
+  EXPECT_EQ(trials, 8 * 5 * 3 + 4);
+  EXPECT_EQ(finals, 4);
+}
+
+TEST(RunLogRecords, ALineMissingAKeyIsRefusedNamingItAndNaNReadsBackFromNull) {
+  const std::string good =
+      R"({"iteration":0,"learner":"l","base":{"x":1},"increments":{},"bounds":{},"policies":)"
+      R"([{"values":{"x":1},"score":null,"trials":[{"value":null,"robot_seconds":2.0,"detail":{}}]}],)"
+      R"("next_base":{"x":2}})";
+  const IterationRecord r = IterationRecord::parse(good, "f:1");
+  EXPECT_TRUE(std::isnan(r.policies.at(0).score));
+  EXPECT_TRUE(std::isnan(r.policies.at(0).trials.at(0).value));
+  EXPECT_EQ(r.to_json().dump(), good);
+  std::string no_next = good;
+  no_next.erase(no_next.find(R"(,"next_base")"));
+  no_next += "}";
+  try {
+    IterationRecord::parse(no_next, "f:1");
+    ADD_FAILURE() << "accepted a record without next_base";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "f:1: key 'next_base': expected an object, found none");
+  }
+  try {
+    TrialRecord::parse(R"({"iteration":"first","policy":0,"trial":0})", "t:3");
+    ADD_FAILURE() << "accepted a trial of iteration \"first\"";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t:3: key 'iteration': expected an iteration number or \"final\", found \"first\"");
   }
 }
 
