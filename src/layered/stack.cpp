@@ -16,6 +16,7 @@
 #include "core/output_directory.hpp"
 #include "core/policy_file.hpp"
 #include "core/prefixed_lines.hpp"
+#include "core/run_log_records.hpp"
 #include "core/sha256.hpp"
 #include "eval/backend.hpp"
 #include "eval/measurement.hpp"
@@ -415,10 +416,9 @@ void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
     std::string trials;
     for (std::size_t t = 0; t < measured.trials.size(); ++t) {
       const TrialOutcome& o = measured.trials[t];
-      const nlohmann::ordered_json line = {{"trial", t},
-                                           {"value", o.value},
-                                           {"robot_seconds", o.robot_seconds},
-                                           {"detail", o.detail}};
+      nlohmann::ordered_json line = {{"trial", t}};
+      LoggedTrial{.value = o.value, .robot_seconds = o.robot_seconds, .detail = o.detail}
+          .write_into(line);
       trials += line.dump() + "\n";
     }
     write_file_atomically(dir.root / layer_dir(layer.name) / "parts" / (r.layer + "-trials.jsonl"), trials);

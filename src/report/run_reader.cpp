@@ -20,43 +20,39 @@ namespace {
 
 using json = nlohmann::json;
 
-// core/jsonl_log.hpp's one rule: a torn last line (a run killed mid-line) is left out.
-std::vector<json> read_jsonl(const fs::path& file) {
-  if (!fs::exists(file)) return {};
-  return read_jsonl_objects(file, "a JSON object");
-}
-
 std::vector<double> trial_values(const LoggedPolicy& policy) {
   std::vector<double> v;
   for (const LoggedTrial& t : policy.trials) v.push_back(t.value);
   return v;
 }
 
-// iterations.jsonl's records, by the same rule (none for a missing log).
-std::vector<IterationRecord> read_iterations(const fs::path& file) {
-  std::vector<IterationRecord> records;
+// A log's records, by core/jsonl_log.hpp's one rule (a torn last line, from a run killed
+// mid-line, is left out; none for a missing log): IterationRecord or TrialRecord.
+template <class Record>
+std::vector<Record> read_records(const fs::path& file) {
+  std::vector<Record> records;
   if (!fs::exists(file)) return records;
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for_each_jsonl_object<nlohmann::ordered_json>(
-      text, file.string(), "an iteration record (docs/run-directory.md)",
+      text, file.string(), "a record of docs/run-directory.md",
       [&](nlohmann::ordered_json&& j, std::int64_t n) {
-        records.push_back(IterationRecord::from_json(j, file.string() + ":" + std::to_string(n)));
+        records.push_back(Record::from_json(j, file.string() + ":" + std::to_string(n)));
       });
   return records;
 }
 
 // Every boolean of the trials' detail, counted (a trial without the flag counts as false),
 // sorted by name.
-std::vector<OutcomeCount> outcome_counts(const std::vector<json>& trials) {
+std::vector<OutcomeCount> outcome_counts(const std::vector<TrialRecord>& trials) {
   std::vector<OutcomeCount> out;
   long learning = 0, final_trials = 0;
-  for (const json& t : trials) (t.at("iteration") == "final" ? final_trials : learning) += 1;
-  for (const json& t : trials) {
-    const auto d = t.find("detail");
-    if (d == t.end() || !d->is_object()) continue;
-    const bool final = t.at("iteration") == "final";
-    for (const auto& [key, value] : d->items()) {
+  for (const TrialRecord& t : trials) (t.final() ? final_trials : learning) += 1;
+  for (const TrialRecord& t : trials) {
+    const auto& d = t.outcome.detail;
+    if (!d.is_object()) continue;
+    const bool final = t.final();
+    for (const auto& [key, value] : d.items()) {
       if (!value.is_boolean()) continue;
       auto it = std::find_if(out.begin(), out.end(),
                              [&](const OutcomeCount& c) { return c.name == key; });
@@ -112,11 +108,11 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
     r.policy.push_back({d.at("name").as_string(), d.get_string("unit", ""),
                         d.at("initial").as_double(), std::nullopt});
   }
-  const std::vector<json> trials = read_jsonl(layer_dir / "trials.jsonl");
+  const std::vector<TrialRecord> trials = read_records<TrialRecord>(layer_dir / "trials.jsonl");
   std::vector<double> all, final_values;
-  for (const json& t : trials) {
-    all.push_back(t.at("value").get<double>());
-    if (t.at("iteration") == "final") final_values.push_back(all.back());
+  for (const TrialRecord& t : trials) {
+    all.push_back(t.outcome.value);
+    if (t.final()) final_values.push_back(all.back());
   }
   r.binary = !all.empty() && all_binary(all);
   r.outcomes = outcome_counts(trials);
@@ -136,7 +132,7 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
     }
     r.status = "finished";
   }
-  for (const IterationRecord& it : read_iterations(layer_dir / "iterations.jsonl")) {
+  for (const IterationRecord& it : read_records<IterationRecord>(layer_dir / "iterations.jsonl")) {
     CurvePoint p;
     p.iteration = static_cast<long>(it.iteration);
     std::vector<double> values;
