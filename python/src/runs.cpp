@@ -165,8 +165,10 @@ void bind_runs(py::module_& m) {
           fill_robot_command(c.backend, c.file.string(), program);
           const LearnConfig* runs[] = {&c};
           observer.check(runs);
-          s = run_learning(c, out, resume, progress_stream,
-                           {.pool = nullptr, .observer = &observer, .label = {}});
+          // As `laylearn learn` runs it, parts/ of a re-opening task included.
+          s = run_learning(
+              c, out, resume, progress_stream,
+              {.pool = nullptr, .observer = &observer, .label = {}, .reopened_parts = true});
         }
         py::dict d;
         d["result_file"] = s.result_file;

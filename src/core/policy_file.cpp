@@ -66,11 +66,19 @@ std::string format_policy_file(const ParameterSpace& space, const Policy& policy
   if (static_cast<std::size_t>(policy.size()) != space.size()) {
     throw std::invalid_argument("format_policy_file: the policy does not fit the space");
   }
-  std::string out = "policy:\n";
+  std::vector<std::pair<std::string, double>> named;
   for (std::size_t i = 0; i < space.size(); ++i) {
-    const double v = policy[static_cast<Eigen::Index>(i)];
+    named.emplace_back(space[i].name, policy[static_cast<Eigen::Index>(i)]);
+  }
+  return format_policy_file(named, info);
+}
+
+std::string format_policy_file(const std::vector<std::pair<std::string, double>>& policy,
+                               const std::vector<PolicyFileField>& info) {
+  std::string out = "policy:\n";
+  for (const auto& [name, v] : policy) {
     if (!std::isfinite(v)) throw std::invalid_argument("format_policy_file: a non-finite value");
-    out += "  " + key_text(space[i].name) + ": " + fmt_num(v) + "\n";
+    out += "  " + key_text(name) + ": " + fmt_num(v) + "\n";
   }
   for (const auto& [key, value] : info) {
     if (key == "policy") throw std::invalid_argument("format_policy_file: 'policy' given twice");

@@ -39,6 +39,10 @@ PolicySetting read_policy_setting(const ConfigNode& setting,
 // The file's text. Numbers are written in the shortest form that reads back as the same double.
 std::string format_policy_file(const ParameterSpace& space, const Policy& policy,
                                const std::vector<PolicyFileField>& info);
+// The same for a policy given as {name: value} pairs, in the order given (a lower layer's policy
+// read from its file, whose space this program does not hold).
+std::string format_policy_file(const std::vector<std::pair<std::string, double>>& policy,
+                               const std::vector<PolicyFileField>& info);
 // Writes format_policy_file(...) atomically (core/atomic_file.hpp).
 void write_policy_file(const std::filesystem::path& path, const ParameterSpace& space,
                        const Policy& policy, const std::vector<PolicyFileField>& info);

@@ -26,6 +26,7 @@
 #include "runs/learning_observer.hpp"
 #include "runs/progress_estimate.hpp"
 #include "runs/run_directory.hpp"
+#include "tasks/reopened_task.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn {
@@ -96,6 +97,32 @@ IterationRecord iteration_record(std::int64_t i, const Learner& learner,
   return r;
 }
 
+// parts/ of a run whose task re-opens lower-layer parameters (docs/layered-learning.md): the
+// task's own parameters and each refined lower policy, each a policy file of its own, so
+// `acquisition evaluate --policy parts/own.yaml --gait parts/gait.yaml` measures what was learned.
+void write_reopened_parts(const LearnConfig& config, const RunDirectory& dir, const Policy& joint) {
+  const ReopenedSplit split = split_reopened_policy(config.task, config.space, joint, config.dir());
+  const std::filesystem::path parts = dir.root / "parts";
+  std::filesystem::create_directories(parts);
+  write_policy_file(parts / "own.yaml", split.own_space, split.own,
+                    {{"task", config.task.at("name").as_string()},
+                     {"layer", config.layer},
+                     {"part_of", "result.yaml"}});
+  for (const ReopenedSplit::Lower& lower : split.lowers) {
+    write_file_atomically(
+        parts / (lower.setting + ".yaml"),
+        format_policy_file(
+            lower.policy,
+            {{"setting", lower.setting},
+             {"refined_by", config.layer},
+             {"part_of", "result.yaml"},
+             {"original",
+              lower.file.empty()
+                  ? "inline in task." + lower.setting
+                  : std::filesystem::absolute(lower.file).lexically_normal().string()}}));
+  }
+}
+
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -133,7 +160,7 @@ LearnSummary run_learning(const LearnRequest& req, std::ostream& progress,
     observer->check(runs);
   }
   return run_learning(config, req.out, req.resume, progress,
-                      {.pool = nullptr, .observer = observer, .label = {}});
+                      {.pool = nullptr, .observer = observer, .label = {}, .reopened_parts = true});
 }
 
 LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path& out, bool resume,
@@ -142,6 +169,11 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
   // Everything is built and checked before the output directory is touched.
   const Seed layer_seed = Seed(config.seed).child(config.layer);
   const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
+  const bool parts = hooks.reopened_parts && config.task.has("reopen");
+  if (parts && config.task.at("reopen").has("own")) {
+    config.task.at("reopen").at("own").fail(
+        "a setting other than 'own' (parts/own.yaml holds the task's own parameters)");
+  }
   const std::unique_ptr<Learner> learner =
       make_learner(config.learner, config.space, layer_seed.child("learner"));
   const YAML::Node resolved = resolved_config(config, learner->settings());
@@ -330,6 +362,9 @@ LearnSummary run_learning(const LearnConfig& config, const std::filesystem::path
   // last iteration): a result found later without a stack's record of it can be told genuine.
   cp.result_sha256 = sha256_hex(result);
   write_checkpoint(dir.checkpoint(), cp);
+  // The parts first: a run killed between them and the result resumes and writes both again,
+  // identically; a finished run always has its parts.
+  if (parts) write_reopened_parts(config, dir, recommended);
   write_file_atomically(dir.result(), result);
   if (hooks.observer != nullptr) {
     hooks.observer->finished(config, where(config.final_trials, final_result.robot_seconds),

@@ -44,6 +44,10 @@ struct LearningHooks {
   LearningObserver* observer = nullptr;
   // Before each iteration line: "layer 2/3 'acquisition', " in a stack.
   std::string label;
+  // For a task that re-opens lower-layer parameters (task.reopen), split the learned joint policy
+  // into parts/own.yaml and parts/SETTING.yaml before result.yaml is written (`laylearn learn`;
+  // a stack writes its own parts, docs/layered-learning.md).
+  bool reopened_parts = false;
 };
 
 // The config of `request`: its file read and the request's overrides applied and checked

@@ -195,4 +195,38 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
                                         std::move(own_index), std::move(prototype));
 }
 
+ReopenedSplit split_reopened_policy(const ConfigNode& node, const ParameterSpace& space,
+                                    const Policy& joint, const std::filesystem::path& config_dir) {
+  ReopenedSplit split;
+  std::set<std::size_t> taken;
+  const ConfigNode reopen = node.at("reopen");
+  for (const std::string& setting : reopen.keys()) {
+    const PolicySetting lower = read_policy_setting(node.at(setting), config_dir);
+    ReopenedSplit::Lower part{setting, lower.file, {}};
+    for (const std::string& name : lower.policy.keys()) {
+      part.policy.emplace_back(name, lower.policy.at(name).as_double());
+    }
+    for (const ConfigNode& item : reopen.at(setting).items()) {
+      const std::string parameter = item.as_string();
+      const auto index = space.index_of(reopened_dimension(setting, parameter));
+      if (!index) throw std::logic_error("split_reopened_policy: no " + parameter);
+      taken.insert(*index);
+      for (auto& [name, value] : part.policy) {
+        if (name == parameter) value = joint[static_cast<Eigen::Index>(*index)];
+      }
+    }
+    split.lowers.push_back(std::move(part));
+  }
+  std::vector<Dimension> own;
+  std::vector<double> values;
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    if (taken.contains(i)) continue;
+    own.push_back(space[i]);
+    values.push_back(joint[static_cast<Eigen::Index>(i)]);
+  }
+  split.own_space = ParameterSpace(std::move(own));
+  split.own = Eigen::Map<const Policy>(values.data(), static_cast<Eigen::Index>(values.size()));
+  return split;
+}
+
 }  // namespace laylearn

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config_node.hpp"
@@ -41,5 +42,24 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
                                          const std::filesystem::path& config_dir,
                                          const std::vector<std::string>& input_settings,
                                          const TaskFactory& inner);
+
+// A joint policy of such a task split into what it is made of: the task's own parameters (in the
+// space's order, the re-opened dimensions left out) and, for each re-opened setting, the lower
+// policy the task is handed with the re-opened parameters at the joint policy's values (the
+// refined lower policy, its parameters in the lower policy's own order). `laylearn learn` writes
+// them beside result.yaml as parts/ (docs/layered-learning.md); `node` is a task node with
+// `reopen:` that make_reopened_task accepted.
+struct ReopenedSplit {
+  struct Lower {
+    std::string setting;
+    std::string file;  // the lower policy file the task read; empty when written inline
+    std::vector<std::pair<std::string, double>> policy;
+  };
+  ParameterSpace own_space;
+  Policy own;
+  std::vector<Lower> lowers;  // in the order of `reopen:`
+};
+ReopenedSplit split_reopened_policy(const ConfigNode& node, const ParameterSpace& space,
+                                    const Policy& joint, const std::filesystem::path& config_dir);
 
 }  // namespace laylearn

@@ -199,6 +199,38 @@ TEST(RunLogRecords, ALineMissingAKeyIsRefusedNamingItAndNaNReadsBackFromNull) {
   }
 }
 
+// A task that re-opens lower-layer parameters (task.reopen) leaves its joint result split into
+// parts/: the task's own parameters and the lower policy with the re-opened ones as learned.
+TEST_F(LearningRun, AReopeningTaskLeavesItsOwnAndTheRefinedLowerPolicyInParts) {
+  write("lower.yaml", "policy: {a: 3, b: -2}\nscore: 1\n");
+  const std::string config = R"(layer: top
+seed: 3
+task: {name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b},
+       noise_sd: 0.5, reopen: {lower: [a]}}
+space:
+  - {name: x, initial: 0, increment: 0.5, lower: -10, upper: 10}
+  - {name: y, initial: 0, increment: 0.5, lower: -10, upper: 10}
+  - {name: lower.a, initial: 3, increment: 0.5, lower: -10, upper: 10}
+learner: {name: policy_gradient, policies_per_iteration: 4}
+trials_per_policy: 2
+budget: {iterations: 3}
+final_trials: 2
+)";
+  run(config, "out");
+  const ParameterSpace joint(
+      {{"x", "", 0, 0.5, -10, 10}, {"y", "", 0, 0.5, -10, 10}, {"lower.a", "", 3, 0.5, -10, 10}});
+  const Policy learned = read_policy_file((dir_ / "out/result.yaml").string(), joint);
+  const ParameterSpace own({{"x", "", 0, 0.5, -10, 10}, {"y", "", 0, 0.5, -10, 10}});
+  EXPECT_EQ(read_policy_file((dir_ / "out/parts/own.yaml").string(), own), learned.head(2).eval());
+  const ParameterSpace lower({{"a", "", 0, 1, -100, 100}, {"b", "", 0, 1, -100, 100}});
+  const Policy refined = read_policy_file((dir_ / "out/parts/lower.yaml").string(), lower);
+  EXPECT_EQ(refined[0], learned[2]);  // the re-opened a, as learned
+  EXPECT_EQ(refined[1], -2.0);        // b, as the lower policy has it
+  const ConfigNode part = ConfigNode::load_file((dir_ / "out/parts/lower.yaml").string());
+  EXPECT_EQ(part.at("refined_by").as_string(), "top");
+  EXPECT_EQ(part.at("original").as_string(), (dir_ / "lower.yaml").string());
+}
+
 TEST_F(LearningRun, TrialsAreSeededFromRunLayerIterationPolicyAndTrial) {
   run(kConfig, "out");
   const ParameterSpace space({{"x", "", 0, 0.5, -10, 10}, {"y", "", 0, 0.5, -1, 10}});
