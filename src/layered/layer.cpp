@@ -12,8 +12,10 @@ namespace laylearn {
 LearnConfig with_inputs(const Layer& layer,
                         const std::map<std::string, std::filesystem::path>& results) {
   LearnConfig c = layer.config;
-  // The node keeps its file and key path, so a task's complaint about the file it was handed
-  // still points at the layer in the experiment file.
+  // A deep copy of the task node, so the experiment's tree is never changed (layers learning at
+  // once each build their own); it keeps its file and key path, so a task's complaint about the
+  // file it was handed still points at the layer in the experiment file.
+  c.task = c.task.clone();
   YAML::Node task = c.task.yaml();
   for (const LayerUse& use : layer.uses) {
     const auto it = results.find(use.layer);

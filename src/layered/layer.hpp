@@ -38,8 +38,9 @@ struct Layer {
 };
 
 // The layer's learn config with each used lower layer's result file written into its task
-// setting. `results` maps layer names to their result files. The experiment's YAML tree is
-// shared, so this changes the setting in place: call it again to hand over another file.
+// setting. `results` maps layer names to their result files. The task node returned is a deep
+// copy of the layer's: the experiment's tree is left as it is, and each call's config is its own
+// (two layers' configs, or one layer's for two lower results, never share YAML memory).
 // A layer that re-opens lower parameters gets the joint space (its own dimensions, then one
 // "SETTING.PARAMETER" per re-opened parameter starting from the lower result's value, clamped
 // into its bounds) and the task's `reopen:` setting (tasks/reopened_task.hpp).

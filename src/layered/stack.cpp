@@ -366,17 +366,15 @@ struct PartsPlan {
   std::vector<std::pair<const Layer*, LearnConfig>> lowers;  // each re-opened lower layer's
 };
 
-// Reads the shared experiment tree (with_inputs writes into it): call it holding the stack's lock
-// when layers learn at the same time. The configs it returns are the caller's own.
+// Reads the experiment's tree: call it holding the stack's lock when layers learn at the same
+// time. The configs it returns are the caller's own.
 PartsPlan plan_parts(const Experiment& e, const Layer& layer,
                      const std::map<std::string, fs::path>& results) {
   PartsPlan plan{with_inputs(layer, results), {}};
-  plan.joint.task = plan.joint.task.clone();
   for (const LayerReopen& r : layer.reopen) {
     for (const Layer& l : e.layers) {
       if (l.name != r.layer) continue;
       LearnConfig c = with_inputs(l, results);
-      c.task = c.task.clone();
       c.learner = c.learner.clone();
       plan.lowers.emplace_back(&l, std::move(c));
     }
@@ -550,10 +548,9 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
     write_manifest(dir.manifest(), manifest);
     if (resume_layer) progress << "  resuming from its last checkpoint" << std::endl;
     fs::create_directories(dir.root / "layers");
-    // A config of its own: with_inputs writes into the experiment's shared YAML tree, and a
-    // layer learning beside others must not read a tree another thread changes.
+    // A config of its own (with_inputs copies the task node; the learner's is copied here): a
+    // layer learning beside others never reads YAML memory another thread reads.
     LearnConfig config = with_inputs(layer, results);
-    config.task = config.task.clone();
     config.learner = config.learner.clone();
     return config;
   };

@@ -101,8 +101,9 @@ ReproducePlan read_reproduce_plan(const fs::path& file, std::optional<std::uint6
   const ConfigNode stack_node = root.at("stack");
   plan.stack = stack_node.as_existing_file(file.parent_path(),
                                            "an experiment file (relative to the plan's folder)");
-  // Each gait's pair is read from the file anew, so the six layers share no YAML tree (a task
-  // node is written in place when a lower result is handed over). The three gait layers come
+  // Each gait's pair is read from the file anew, so the six layers share no YAML tree (Layer
+  // copies share their nodes; with_inputs hands each layer's task a copy of its own). The three
+  // gait layers come
   // first, then the three acquisition layers: any bottom-up order gives the same results (a
   // layer's seed comes from its name), and this one has every gait, which no ball or
   // perception setting touches, learned before the first acquisition trial.
