@@ -187,9 +187,7 @@ EvalResult CommandEvaluator::run_once(Slot& slot, const EvalJob& job) {
                        excerpt(*line));
     r.trials.push_back(std::move(reply.outcome));
   }
-  r.score = task_.aggregate(r.trials);
-  for (const TrialOutcome& t : r.trials) r.robot_seconds += t.robot_seconds;
-  return r;
+  return EvalResult::of(task_, std::move(r.trials));
 }
 
 void CommandEvaluator::robot_loop(Slot& slot, Batch& batch) {

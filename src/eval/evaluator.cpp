@@ -35,6 +35,22 @@ struct ThreadEvaluator::Pool {
   }
 };
 
+EvalResult EvalResult::of(const Task& task, std::vector<TrialOutcome> trials) {
+  EvalResult r;
+  r.trials = std::move(trials);
+  r.score = task.aggregate(r.trials);
+  for (const TrialOutcome& t : r.trials) r.robot_seconds += t.robot_seconds;
+  return r;
+}
+
+void check_trial_count(const Task& task, const std::vector<TrialOutcome>& trials, int expected) {
+  if (trials.size() != static_cast<std::size_t>(expected)) {
+    throw std::logic_error("a worker of task '" + task.name() + "' returned " +
+                           std::to_string(trials.size()) + " trials for " +
+                           std::to_string(expected));
+  }
+}
+
 ThreadEvaluator::ThreadEvaluator(const Task& task, int robots)
     : task_(task), robots_(robots), pool_(std::make_unique<Pool>()) {
   if (robots < 1) throw std::invalid_argument("ThreadEvaluator needs at least one robot");
@@ -99,16 +115,9 @@ void ThreadEvaluator::robot_loop() {
           std::lock_guard lock(p.callback_mutex);
           (*p.on_trial)(j, trial, outcome);
         };
-        EvalResult r;
-        r.trials = worker->evaluate(job.policy, job.trials, job.seed, cb);
-        if (r.trials.size() != static_cast<std::size_t>(job.trials)) {
-          throw std::logic_error("a worker of task '" + task_.name() + "' returned " +
-                                 std::to_string(r.trials.size()) + " trials for " +
-                                 std::to_string(job.trials));
-        }
-        r.score = task_.aggregate(r.trials);
-        for (const TrialOutcome& t : r.trials) r.robot_seconds += t.robot_seconds;
-        (*p.results)[j] = std::move(r);
+        std::vector<TrialOutcome> trials = worker->evaluate(job.policy, job.trials, job.seed, cb);
+        check_trial_count(task_, trials, job.trials);
+        (*p.results)[j] = EvalResult::of(task_, std::move(trials));
       }
     } catch (...) {
       p.fail(std::current_exception());

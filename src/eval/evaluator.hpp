@@ -29,7 +29,15 @@ struct EvalResult {
   std::vector<TrialOutcome> trials;
   double score = 0;          // the task's aggregate of the trials
   double robot_seconds = 0;  // summed over the trials, in trial order
+
+  // The one way every backend makes an evaluation's result from its trials: the task's
+  // aggregate and the robot time summed in trial order.
+  static EvalResult of(const Task& task, std::vector<TrialOutcome> trials);
 };
+
+// A worker that returned other than the `expected` number of trials is a bug in its task:
+// std::logic_error naming the task.
+void check_trial_count(const Task& task, const std::vector<TrialOutcome>& trials, int expected);
 
 // Called as each trial finishes: (index of the job in the batch, trial index, outcome).
 using JobTrialCallback = std::function<void(std::size_t job, int trial, const TrialOutcome&)>;

@@ -75,10 +75,7 @@ std::vector<EvalResult> MpiEvaluator::evaluate(std::span<const EvalJob> jobs,
         throw RobotFailure(who + " reported an error: " + reply.message);
       if (done.trials.size() != static_cast<std::size_t>(jobs[done.job].trials))
         throw RobotFailure(who + " said done before all its trials");
-      EvalResult r;
-      r.trials = done.trials;
-      r.score = task_.aggregate(r.trials);
-      for (const TrialOutcome& t : r.trials) r.robot_seconds += t.robot_seconds;
+      EvalResult r = EvalResult::of(task_, done.trials);
       if (on_trial) {
         for (std::size_t k = 0; k < r.trials.size(); ++k)
           on_trial(done.job, static_cast<int>(k), r.trials[k]);

@@ -87,16 +87,9 @@ void RobotPool::robot_loop() {
         (*b.on_trial)(p.job, trial, outcome);
       };
       const std::unique_ptr<Worker> worker = b.task->make_worker();
-      EvalResult r;
-      r.trials = worker->evaluate(job.policy, job.trials, job.seed, cb);
-      if (r.trials.size() != static_cast<std::size_t>(job.trials)) {
-        throw std::logic_error("a worker of task '" + b.task->name() + "' returned " +
-                               std::to_string(r.trials.size()) + " trials for " +
-                               std::to_string(job.trials));
-      }
-      r.score = b.task->aggregate(r.trials);
-      for (const TrialOutcome& t : r.trials) r.robot_seconds += t.robot_seconds;
-      b.results[p.job] = std::move(r);
+      std::vector<TrialOutcome> trials = worker->evaluate(job.policy, job.trials, job.seed, cb);
+      check_trial_count(*b.task, trials, job.trials);
+      b.results[p.job] = EvalResult::of(*b.task, std::move(trials));
     } catch (...) {
       error = std::current_exception();
     }
