@@ -172,9 +172,12 @@ ojson comparison_json(const ComparisonInput& in) {
     if (l.name == ref) reference = m;
   }
   // A fraction f of the improvement from the initial policy to the best final level; f = 1 is
-  // the best level itself, exactly.
+  // the best level itself, exactly. Without an improvement there is nothing to take fractions
+  // of (the levels would lie at or below the initial policy, "reached" before any learning).
+  const bool improved = best > initial.mean;
   std::vector<std::pair<std::string, double>> levels;
   for (double f : kFractions) {
+    if (!improved) break;
     levels.emplace_back(fraction_key(f),
                         f == 1.0 ? best : initial.mean + f * (best - initial.mean));
   }
@@ -203,6 +206,11 @@ ojson comparison_json(const ComparisonInput& in) {
   ojson fraction_levels = ojson::object();
   for (const auto& [key, level] : levels) fraction_levels[key] = level;
   j["fraction_levels"] = fraction_levels;
+  if (!improved) {
+    j["fractions_note"] =
+        "no learner's final level is above the initial policy's: no improvement to take "
+        "fractions of";
+  }
   ojson learners = ojson::object();
   for (const LearnerOutcome& l : in.learners) learners[l.name] = learner_json(l, levels, reference);
   j["learners"] = learners;
@@ -240,9 +248,15 @@ std::string comparison_markdown(const ojson& c) {
   s << "Initial policy: " << num(init["score_mean"]) << " " << interval_cell(init["score_ci95"])
     << ". Best final level: " << num(c["best_final"]["score"]) << " ("
     << c["best_final"]["learner"].get<std::string>() << ").\n\n";
-  s << "Trials to a fraction f of the improvement from the initial policy to the best final level"
-       " (level = initial + f x (best - initial)), first reached by the mean curve over seeds; in "
-       "brackets the seeds whose own curve reaches it.\n\n";
+  if (c.contains("fractions_note")) {
+    s << "No learner's final level is above the initial policy's, so there is no improvement to "
+         "take fractions of: the table gives the final scores and the trials to "
+      << ref << "'s level only.\n\n";
+  } else {
+    s << "Trials to a fraction f of the improvement from the initial policy to the best final "
+         "level (level = initial + f x (best - initial)), first reached by the mean curve over "
+         "seeds; in brackets the seeds whose own curve reaches it.\n\n";
+  }
   s << "| learner | final score | 95% interval |";
   for (const auto& [key, level] : c["fraction_levels"].items()) {
     s << " to " << key << " (" << num(level) << ") |";

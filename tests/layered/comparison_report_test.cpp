@@ -66,6 +66,27 @@ TEST(ComparisonJson, FractionsAreOfTheImprovementToTheBestFinalLevel) {
   EXPECT_EQ(pg["runs"][1]["seed"], 2);
 }
 
+// When no learner ends above the initial policy, the fractions of an improvement would be levels
+// at or below the start, "reached" at 0 trials: none are given, and the page says why.
+TEST(ComparisonJson, NoImprovementGivesNoFractions) {
+  ComparisonInput in = input();
+  in.initial_scores = {0.7, 0.7};
+  const auto j = comparison_json(in);
+  EXPECT_TRUE(j["fraction_levels"].empty());
+  EXPECT_TRUE(j["learners"]["cmaes"]["trials_to_fraction"].empty());
+  EXPECT_EQ(j["fractions_note"],
+            "no learner's final level is above the initial policy's: no improvement to take "
+            "fractions of");
+  EXPECT_EQ(j["learners"]["cmaes"]["trials_to_reference"]["trials"], 20);
+  const std::string md = comparison_markdown(j);
+  EXPECT_NE(md.find("No learner's final level is above the initial policy's"), std::string::npos);
+  EXPECT_EQ(md.find("| to 0.5"), std::string::npos) << md;
+  EXPECT_NE(md.find("| learner | final score | 95% interval | to policy_gradient's level |"),
+            std::string::npos)
+      << md;
+  EXPECT_FALSE(comparison_json(input()).contains("fractions_note"));
+}
+
 TEST(ComparisonJson, OneSeedSaysItHasNoInterval) {
   ComparisonInput in = input();
   in.initial_scores.pop_back();
