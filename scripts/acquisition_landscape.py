@@ -12,7 +12,8 @@ turn_cutoff deg). For each, writes OUT/<name>.yaml, runs
 and keeps its summary as OUT/<name>.json. A point whose summary and trial file are already
 there is not run again, so an interrupted sweep continues where it stopped. Prints a Markdown
 table (success with its Wilson interval, attempts, success per attempt, time-outs, falls, the
-median true ball distance at the attempt) and saves it as OUT/landscape.md.
+median true ball distance at the attempt and, for the captures, when the tilt was read) and
+saves it as OUT/landscape.md.
 
 Without --point, the points of docs/results/acquisition.md ("The landscape around the initial
 policy") are measured: the initial policy of Table III, capture_dist from 100 to 150 mm, at
@@ -99,12 +100,16 @@ def row(out, values):
     hits = sum(t["success"] for t in attempts)
     dists = sorted(t["attempt_true_distance_mm"] for t in attempts)
     median = f"{dists[len(dists) // 2]:.0f}" if dists else "-"
+    # Where the captured balls were when the tilt was read (records of older programs lack it).
+    held = sorted(t["sensed_true_distance_mm"] for t in attempts
+                  if t["success"] and "sensed_true_distance_mm" in t)
+    median_held = f"{held[len(held) // 2]:.0f}" if held else "-"
     per_attempt = f"{100 * hits / len(attempts):.0f}%" if attempts else "-"
     lo, hi = s["ci95"]
     return (f"| {' | '.join(values)} | {s['successes']}/{s['trials']} = "
             f"{100 * s['success_rate']:.1f}% | [{100 * lo:.1f}, {100 * hi:.1f}] | {len(attempts)} | "
             f"{per_attempt} | {sum(t['timed_out'] for t in trials)} | {sum(t['fell'] for t in trials)} | "
-            f"{median} | {s['robot_seconds']:.0f} |")
+            f"{median} | {median_held} | {s['robot_seconds']:.0f} |")
 
 
 def main():
@@ -130,7 +135,8 @@ def main():
             measure(args, values)
     header = ("| slowdown_dist | slowdown_factor | capture_angle | capture_dist | turn_cutoff | success | "
               "95% Wilson | attempts | success per attempt | time-outs | falls | "
-              "median true distance at attempt (mm) | robot s |\n" + "|---" * 13 + "|\n")
+              "median true distance at attempt (mm) | median true distance of a captured ball when "
+              "sensed (mm) | robot s |\n" + "|---" * 14 + "|\n")
     table = header + "\n".join(row(args.out, v) for v in points) + "\n"
     tmp = os.path.join(args.out, "landscape.md.tmp")
     with open(tmp, "w") as f:

@@ -55,6 +55,7 @@ void AcquisitionBehaviour::begin_trial() {
   slowed_reported_ = attempted_ = captured_ = false;
   attempt_percept_ = {};
   attempt_truth_ = {};
+  sensed_truth_.reset();
   search_.start(last_seen_sign_);
 }
 
@@ -163,6 +164,7 @@ BehaviourFrame AcquisitionBehaviour::step() {
     case AcquisitionState::sense:
       if (capture_.step(robot_)) {
         captured_ = capture_.captured();
+        sensed_truth_ = true_ball();
         out.events.push_back(captured_ ? "success" : "failure");
         if (captured_) {
           // Fig. 4 lines 13-16: kick toward the side the field centre lies on (away from the wall).

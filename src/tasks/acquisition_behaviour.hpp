@@ -88,6 +88,10 @@ class AcquisitionBehaviour {
   const BallPercept& attempt_percept() const { return attempt_percept_; }
   BallPolar attempt_truth() const { return attempt_truth_; }
   double sensed_tilt_deg() const { return capture_.sensed_tilt_deg(); }
+  // Where the ball truly was (from the neck base) when the tilt was read: ground truth the robot
+  // does not have, to tell a ball wedged under the chin from one the head merely rests on. None
+  // before the capture motion's sensing (no attempt yet, or a fall during it).
+  const std::optional<BallPolar>& sensed_truth() const { return sensed_truth_; }
 
  private:
   void approach(BehaviourFrame& out, bool new_frame);
@@ -115,6 +119,7 @@ class AcquisitionBehaviour {
   bool slowed_reported_ = false, attempted_ = false, captured_ = false;
   BallPercept attempt_percept_{};
   BallPolar attempt_truth_{};
+  std::optional<BallPolar> sensed_truth_;
 };
 
 }  // namespace laylearn

@@ -172,6 +172,10 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
       o.detail["attempt_true_distance_mm"] = r1(behaviour.attempt_truth().distance_mm);
       o.detail["attempt_true_angle_deg"] = r1(behaviour.attempt_truth().angle_deg);
       o.detail["sensed_tilt_deg"] = r1(behaviour.sensed_tilt_deg());
+      if (const auto& sensed = behaviour.sensed_truth()) {
+        o.detail["sensed_true_distance_mm"] = r1(sensed->distance_mm);
+        o.detail["sensed_true_angle_deg"] = r1(sensed->angle_deg);
+      }
     }
     if (on_trial) on_trial(k, o);
     out.push_back(std::move(o));

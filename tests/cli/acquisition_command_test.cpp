@@ -1,6 +1,8 @@
 // laylearn acquisition evaluate and learn --gait, run as a user would.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "../layered/run_fixture.hpp"
@@ -80,6 +82,14 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
     if (x["attempted"].get<bool>()) {
       EXPECT_TRUE(x.contains("attempt_true_distance_mm"));
       EXPECT_TRUE(x.contains("sensed_tilt_deg"));
+    }
+    if (x["success"].get<bool>()) {
+      // A capture is sensed with the ball in the lowered head's reach (the neck base to the
+      // chin is well under 200 mm), in front of the neck base.
+      ASSERT_TRUE(x.contains("sensed_true_distance_mm")) << line;
+      EXPECT_GT(x["sensed_true_distance_mm"].get<double>(), 0.0) << line;
+      EXPECT_LT(x["sensed_true_distance_mm"].get<double>(), 200.0) << line;
+      EXPECT_LT(std::abs(x["sensed_true_angle_deg"].get<double>()), 90.0) << line;
     }
   }
   EXPECT_EQ(rows, 14);
