@@ -19,27 +19,23 @@ Seed fresh_trials_seed(std::uint64_t run_seed, const std::string& layer) {
 }
 
 RunTrace read_run_trace(const std::filesystem::path& file, const ParameterSpace& space) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "a readable iteration log", "no such file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   RunTrace trace;
   CurveSample at;
   // The one rule (core/jsonl_log.hpp): a torn last line, from a run killed mid-line, is not read.
-  for_each_jsonl_object<nlohmann::ordered_json>(
-      text, file.string(), "an iteration record (docs/run-directory.md)",
-      [&](nlohmann::ordered_json&& j, std::int64_t n) {
-        const std::string where = file.string() + ":" + std::to_string(n);
-        const IterationRecord r = IterationRecord::from_json(j, where);
-        if (n == 1) {
-          trace.recommendations.push_back(space.from_json(r.base, where + " base"));
-          trace.points.push_back(at);
-        }
-        at.trials += r.trials();
-        r.add_robot_seconds(at.robot_seconds);
-        at.iteration = n;
-        trace.recommendations.push_back(space.from_json(r.next_base, where + " next_base"));
-        trace.points.push_back(at);
-      });
+  const std::vector<IterationRecord> records = read_log_records<IterationRecord>(file);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const IterationRecord& r = records[i];
+    const std::string where = file.string() + ":" + std::to_string(i + 1);
+    if (i == 0) {
+      trace.recommendations.push_back(space.from_json(r.base, where + " base"));
+      trace.points.push_back(at);
+    }
+    at.trials += r.trials();
+    r.add_robot_seconds(at.robot_seconds);
+    at.iteration = static_cast<std::int64_t>(i + 1);
+    trace.recommendations.push_back(space.from_json(r.next_base, where + " next_base"));
+    trace.points.push_back(at);
+  }
   if (trace.recommendations.empty()) {
     throw InputError(file.string(), "", "at least one iteration", "an empty log");
   }

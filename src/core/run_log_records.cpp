@@ -1,8 +1,11 @@
 #include "core/run_log_records.hpp"
 
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "core/errors.hpp"
+#include "core/jsonl_log.hpp"
 
 namespace laylearn {
 namespace {
@@ -50,6 +53,10 @@ ojson parse_line(std::string_view line, const std::string& where, const char* wh
 }
 
 }  // namespace
+
+LoggedTrial LoggedTrial::of(const TrialOutcome& t) {
+  return {.value = t.value, .robot_seconds = t.robot_seconds, .detail = ojson(t.detail)};
+}
 
 void LoggedTrial::write_into(ojson& j) const {
   j["value"] = value;
@@ -178,5 +185,21 @@ TrialRecord TrialRecord::from_json(const ojson& j, const std::string& where) {
   r.outcome = LoggedTrial::read(j, where);
   return r;
 }
+
+template <class Record>
+std::vector<Record> read_log_records(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "a readable log", "no such file or no permission");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<Record> records;
+  for_each_jsonl_object<ojson>(
+      text, file.string(), "a record of docs/run-directory.md", [&](ojson&& j, std::int64_t n) {
+        records.push_back(Record::from_json(j, file.string() + ":" + std::to_string(n)));
+      });
+  return records;
+}
+
+template std::vector<IterationRecord> read_log_records(const std::filesystem::path&);
+template std::vector<TrialRecord> read_log_records(const std::filesystem::path&);
 
 }  // namespace laylearn

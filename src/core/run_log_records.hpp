@@ -9,10 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "core/task.hpp"
 
 namespace laylearn {
 
@@ -23,6 +26,7 @@ struct LoggedTrial {
   double robot_seconds = 0;
   nlohmann::ordered_json detail = nlohmann::ordered_json::object();
 
+  static LoggedTrial of(const TrialOutcome& t);
   void write_into(nlohmann::ordered_json& j) const;  // appends the three keys
   static LoggedTrial read(const nlohmann::ordered_json& j, const std::string& where);
 };
@@ -74,5 +78,11 @@ struct TrialRecord {
   static TrialRecord parse(std::string_view line, const std::string& where);
   static TrialRecord from_json(const nlohmann::ordered_json& j, const std::string& where);
 };
+
+// Every whole line of a log file read as a Record (IterationRecord or TrialRecord) by the one rule
+// of core/jsonl_log.hpp (a torn last line is not data); each line's problem is an InputError at
+// "FILE:N". A file that cannot be read is an InputError too.
+template <class Record>
+std::vector<Record> read_log_records(const std::filesystem::path& file);
 
 }  // namespace laylearn

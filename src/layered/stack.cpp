@@ -415,8 +415,7 @@ void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
     for (std::size_t t = 0; t < measured.trials.size(); ++t) {
       const TrialOutcome& o = measured.trials[t];
       nlohmann::ordered_json line = {{"trial", t}};
-      LoggedTrial{.value = o.value, .robot_seconds = o.robot_seconds, .detail = o.detail}
-          .write_into(line);
+      LoggedTrial::of(o).write_into(line);
       trials += line.dump() + "\n";
     }
     write_file_atomically(dir.root / layer_dir(layer.name) / "parts" / (r.layer + "-trials.jsonl"), trials);

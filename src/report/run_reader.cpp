@@ -26,20 +26,11 @@ std::vector<double> trial_values(const LoggedPolicy& policy) {
   return v;
 }
 
-// A log's records, by core/jsonl_log.hpp's one rule (a torn last line, from a run killed
-// mid-line, is left out; none for a missing log): IterationRecord or TrialRecord.
+// A log's records (core/run_log_records.hpp); none for a log not written yet.
 template <class Record>
 std::vector<Record> read_records(const fs::path& file) {
-  std::vector<Record> records;
-  if (!fs::exists(file)) return records;
-  std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for_each_jsonl_object<nlohmann::ordered_json>(
-      text, file.string(), "a record of docs/run-directory.md",
-      [&](nlohmann::ordered_json&& j, std::int64_t n) {
-        records.push_back(Record::from_json(j, file.string() + ":" + std::to_string(n)));
-      });
-  return records;
+  if (!fs::exists(file)) return {};
+  return read_log_records<Record>(file);
 }
 
 // Every boolean of the trials' detail, counted (a trial without the flag counts as false),

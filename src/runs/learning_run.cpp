@@ -55,17 +55,13 @@ ojson in_space_order(const ParameterSpace& space, const nlohmann::json& v) {
   return out;
 }
 
-LoggedTrial logged(const TrialOutcome& t) {
-  return {.value = t.value, .robot_seconds = t.robot_seconds, .detail = ojson(t.detail)};
-}
-
 // A line of trials.jsonl; `iteration` none for the final evaluation.
 std::string trial_line(std::optional<std::int64_t> iteration, std::size_t policy, int trial,
                        const TrialOutcome& t) {
   return TrialRecord{.iteration = iteration,
                      .policy = static_cast<std::int64_t>(policy),
                      .trial = trial,
-                     .outcome = logged(t)}
+                     .outcome = LoggedTrial::of(t)}
       .to_json()
       .dump();
 }
@@ -91,7 +87,7 @@ IterationRecord iteration_record(std::int64_t i, const Learner& learner,
     for (const auto& [k, v] : batch[p].annotations.items()) {
       entry.annotations[k] = in_space_order(space, v);
     }
-    for (const TrialOutcome& t : results[p].trials) entry.trials.push_back(logged(t));
+    for (const TrialOutcome& t : results[p].trials) entry.trials.push_back(LoggedTrial::of(t));
     r.policies.push_back(std::move(entry));
   }
   return r;
