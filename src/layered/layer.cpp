@@ -44,28 +44,4 @@ LearnConfig with_inputs(const Layer& layer,
   return c;
 }
 
-Policy refined_lower_policy(const LayerReopen& reopen, const ParameterSpace& lower_space,
-                            const Policy& lower, const ParameterSpace& joint_space,
-                            const Policy& joint) {
-  Policy out = lower;
-  for (const Dimension& d : reopen.parameters) {
-    const auto from = joint_space.index_of(reopened_dimension(reopen.setting, d.name));
-    const auto to = lower_space.index_of(d.name);
-    if (!from || !to) throw std::logic_error("refined_lower_policy: no " + d.name);
-    out[static_cast<Eigen::Index>(*to)] = joint[static_cast<Eigen::Index>(*from)];
-  }
-  return out;
-}
-
-Policy own_policy(const Layer& layer, const ParameterSpace& joint_space, const Policy& joint) {
-  const ParameterSpace& own = layer.config.space;
-  Policy out(static_cast<Eigen::Index>(own.size()));
-  for (std::size_t i = 0; i < own.size(); ++i) {
-    const auto from = joint_space.index_of(own[i].name);
-    if (!from) throw std::logic_error("own_policy: no " + own[i].name);
-    out[static_cast<Eigen::Index>(i)] = joint[static_cast<Eigen::Index>(*from)];
-  }
-  return out;
-}
-
 }  // namespace laylearn

@@ -47,12 +47,4 @@ struct Layer {
 LearnConfig with_inputs(const Layer& layer,
                         const std::map<std::string, std::filesystem::path>& results);
 
-// The lower layer's policy with the re-opened parameters set to the values the upper layer
-// learned: the refined lower result (`joint` is the upper layer's result in its joint space).
-Policy refined_lower_policy(const LayerReopen& reopen, const ParameterSpace& lower_space,
-                            const Policy& lower, const ParameterSpace& joint_space,
-                            const Policy& joint);
-// The upper layer's own part of a joint policy: its own space and values.
-Policy own_policy(const Layer& layer, const ParameterSpace& joint_space, const Policy& joint);
-
 }  // namespace laylearn

@@ -24,6 +24,7 @@
 #include "runs/checkpoint.hpp"
 #include "runs/learning_observer.hpp"
 #include "runs/learning_run.hpp"
+#include "tasks/reopened_task.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn {
@@ -386,9 +387,11 @@ void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
                  const StackDirectory& dir, const std::map<std::string, fs::path>& results,
                  RobotPool* pool, std::ostream& progress) {
   const Policy policy = read_policy_file(results.at(layer.name).string(), plan.joint.space);
+  // The joint policy split as the re-opened task itself splits it (tasks/reopened_task.hpp).
+  const ReopenedSplit split =
+      split_reopened_policy(plan.joint.task, plan.joint.space, policy, plan.joint.dir());
   fs::create_directories(dir.root / layer_dir(layer.name) / "parts");
-  write_policy_file(dir.root / layer_part(layer.name, layer.name), layer.config.space,
-                    own_policy(layer, plan.joint.space, policy),
+  write_policy_file(dir.root / layer_part(layer.name, layer.name), split.own_space, split.own,
                     {{"task", layer.config.task.at("name").as_string()},
                      {"layer", layer.name},
                      {"part_of", layer_result(layer.name)}});
@@ -396,9 +399,13 @@ void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
     const LayerReopen& r = layer.reopen[i];
     const auto& [lower, config] = plan.lowers.at(i);
     const fs::path original = results.at(r.layer);
-    const Policy refined = refined_lower_policy(r, config.space,
-                                                read_policy_file(original.string(), config.space),
-                                                plan.joint.space, policy);
+    const auto part =
+        std::find_if(split.lowers.begin(), split.lowers.end(),
+                     [&](const ReopenedSplit::Lower& l) { return l.setting == r.setting; });
+    if (part == split.lowers.end()) throw std::logic_error("write_parts: no part for " + r.setting);
+    nlohmann::json named = nlohmann::json::object();
+    for (const auto& [name, value] : part->policy) named[name] = value;
+    const Policy refined = config.space.from_json(named, original.string());
     // The lower layer's own final evaluation: its seed, its number of trials.
     const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
     const EvalJob job{refined, config.final_trials, Seed(e.seed).child(r.layer).child("final")};
