@@ -1,15 +1,17 @@
-"""95% t-intervals for the scripts' tables: two-sided Student t quantiles over a few samples."""
+"""95% t-intervals for the scripts' tables, by the rule of src/core/stats.hpp: mean +- t(0.975, n-1)
+s / sqrt(n), the t quantile from SciPy (Debian's python3-scipy), as the C++ side takes it from
+Boost.Math; not a table."""
 import math
 import statistics
 
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
-       10: 2.228, 14: 2.145, 19: 2.093, 29: 2.045}
+from scipy.stats import t as student_t
 
 
 def t95(df):
-    """The 0.975 quantile of Student's t with df degrees of freedom (the next tabulated df below)."""
-    keys = sorted(k for k in T95 if k <= df)
-    return T95[keys[-1]] if keys else T95[1]
+    """The 0.975 quantile of Student's t with df > 0 degrees of freedom."""
+    if df <= 0:
+        raise ValueError(f"t95: degrees of freedom must be positive, got {df}")
+    return float(student_t.ppf(0.975, df))
 
 
 def mean_ci95(xs):

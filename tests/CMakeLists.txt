@@ -1,5 +1,17 @@
 include(GoogleTest)
 
+# The interpreter the tests run scripts/*.py with: Debian's, which has the python3-yaml and
+# python3-scipy the scripts import (scripts/debian-packages.txt), not whichever python3 is first
+# on PATH; another with -DLAYLEARN_SCRIPT_PYTHON=...
+if(EXISTS /usr/bin/python3)
+  set(laylearn_script_python_default /usr/bin/python3)
+else()
+  set(laylearn_script_python_default python3)
+endif()
+set(LAYLEARN_SCRIPT_PYTHON "${laylearn_script_python_default}" CACHE STRING
+    "The Python the tests run scripts/*.py with (it needs PyYAML and SciPy)")
+set(laylearn_script_python "${LAYLEARN_SCRIPT_PYTHON}")
+
 # One test executable per room, each from the *_test.cpp files in tests/<room>/.
 # laylearn_add_tests(room libs...) is called by tests/<room>/CMakeLists.txt.
 function(laylearn_add_tests room)
@@ -8,7 +20,8 @@ function(laylearn_add_tests room)
   target_link_libraries(${room}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock laylearn_warnings)
   target_compile_definitions(${room}_tests PRIVATE
     LAYLEARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LAYLEARN_BINARY="$<TARGET_FILE_DIR:laylearn>/laylearn")
+    LAYLEARN_BINARY="$<TARGET_FILE_DIR:laylearn>/laylearn"
+    LAYLEARN_SCRIPT_PYTHON="${laylearn_script_python}")
   gtest_discover_tests(${room}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -13,10 +13,8 @@ struct ScriptRun {
   std::string out;
 };
 
-// Runs `python3 scripts/<script> <args>` (args as a shell would split them).
-inline ScriptRun run_script(const std::string& script, const std::string& args) {
-  const std::string cmd = "python3 " + std::string(LAYLEARN_SOURCE_DIR) + "/scripts/" + script +
-                          " " + args + " 2>/dev/null";
+// Runs a shell command; its exit status and stdout.
+inline ScriptRun run_command(const std::string& cmd) {
   ScriptRun r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -25,6 +23,18 @@ inline ScriptRun run_script(const std::string& script, const std::string& args) 
   const int raw = ::pclose(p);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+// Runs `<python> scripts/<script> <args>` (args as a shell would split them), <python> the
+// interpreter tests/CMakeLists.txt chose (LAYLEARN_SCRIPT_PYTHON).
+inline ScriptRun run_script(const std::string& script, const std::string& args) {
+  return run_command(std::string(LAYLEARN_SCRIPT_PYTHON) + " " + LAYLEARN_SOURCE_DIR + "/scripts/" +
+                     script + " " + args + " 2>/dev/null");
+}
+
+// Runs `<python> -c <code>`; the code must not hold a double quote.
+inline ScriptRun run_python(const std::string& code) {
+  return run_command(std::string(LAYLEARN_SCRIPT_PYTHON) + " -c \"" + code + "\" 2>/dev/null");
 }
 
 }  // namespace laylearn::testing
