@@ -3,7 +3,7 @@
 
 Usage: scripts/acquisition_landscape.py OUT --gait FILE [--trials N] [--seed K] [--robots R]
                                         [--mode continuous|reset] [--laylearn BIN]
-                                        [--point "SD SF CA CD TC"]...
+                                        [--capture FILE] [--point "SD SF CA CD TC"]...
 
 Each point is a policy (slowdown_dist mm, slowdown_factor, capture_angle deg, capture_dist mm,
 turn_cutoff deg). For each, writes OUT/<name>.yaml, runs
@@ -11,9 +11,10 @@ turn_cutoff deg). For each, writes OUT/<name>.yaml, runs
 --trials-out OUT/<name>.jsonl` (every point meets the same seed, so the same first placement),
 and keeps its summary as OUT/<name>.json. A point whose summary and trial file are already
 there is not run again, so an interrupted sweep continues where it stopped. Prints a Markdown
-table (success with its Wilson interval, attempts, success per attempt, time-outs, falls, the
-median true ball distance at the attempt and, for the captures, when the tilt was read) and
-saves it as OUT/landscape.md.
+table (success with its Wilson interval, the captures with the ball under the chin, attempts,
+success per attempt, time-outs, falls, the median true ball distance at the attempt and, for
+the captures, when the tilt was read) and saves it as OUT/landscape.md. --capture FILE is
+passed on to every evaluation (the capture motion's settings, docs/acquisition.md).
 
 Without --point, the points of docs/results/acquisition.md ("The landscape around the initial
 policy") are measured: the initial policy of Table III, capture_dist from 100 to 150 mm, at
@@ -80,6 +81,8 @@ def measure(args, values):
     cmd = [args.laylearn, "acquisition", "evaluate", "--policy", policy, "--gait", args.gait,
            "--trials", str(args.trials), "--seed", str(args.seed), "--robots", str(args.robots),
            "--mode", args.mode, "--json", "--trials-out", os.path.join(args.out, name + ".jsonl")]
+    if args.capture:
+        cmd += ["--capture", args.capture]
     print(f"acquisition_landscape: {name}: {args.trials} trials", file=sys.stderr, flush=True)
     result = subprocess.run(cmd, stdout=subprocess.PIPE)
     if result.returncode != 0:
@@ -105,9 +108,11 @@ def row(out, values):
                   if t["success"] and "sensed_true_distance_mm" in t)
     median_held = f"{held[len(held) // 2]:.0f}" if held else "-"
     per_attempt = f"{100 * hits / len(attempts):.0f}%" if attempts else "-"
+    under_chin = s.get("captures_under_chin", "-")  # summaries of older programs lack it
     lo, hi = s["ci95"]
     return (f"| {' | '.join(values)} | {s['successes']}/{s['trials']} = "
-            f"{100 * s['success_rate']:.1f}% | [{100 * lo:.1f}, {100 * hi:.1f}] | {len(attempts)} | "
+            f"{100 * s['success_rate']:.1f}% | [{100 * lo:.1f}, {100 * hi:.1f}] | {under_chin} | "
+            f"{len(attempts)} | "
             f"{per_attempt} | {sum(t['timed_out'] for t in trials)} | {sum(t['fell'] for t in trials)} | "
             f"{median} | {median_held} | {s['robot_seconds']:.0f} |")
 
@@ -122,21 +127,24 @@ def main():
     p.add_argument("--mode", choices=["continuous", "reset"], default="continuous",
                    help="reset: every trial placed anew, so every approach starts from afar")
     p.add_argument("--laylearn", default="build/release/src/cli/laylearn")
+    p.add_argument("--capture", default=None, help="the capture motion's settings (YAML map)")
     p.add_argument("--point", action="append", default=None)
     args = p.parse_args()
     if args.trials < 1:
         fail(f"--trials: expected a whole number >= 1, found {args.trials}")
     if not os.path.isfile(args.gait):
         fail(f"--gait: no such file '{args.gait}'")
+    if args.capture and not os.path.isfile(args.capture):
+        fail(f"--capture: no such file '{args.capture}'")
     points = [parse_point(t) for t in (args.point or DEFAULT_POINTS)]
     os.makedirs(args.out, exist_ok=True)
     for values in points:
         if not done(args.out, point_name(values)):
             measure(args, values)
     header = ("| slowdown_dist | slowdown_factor | capture_angle | capture_dist | turn_cutoff | success | "
-              "95% Wilson | attempts | success per attempt | time-outs | falls | "
+              "95% Wilson | under the chin | attempts | success per attempt | time-outs | falls | "
               "median true distance at attempt (mm) | median true distance of a captured ball when "
-              "sensed (mm) | robot s |\n" + "|---" * 14 + "|\n")
+              "sensed (mm) | robot s |\n" + "|---" * 15 + "|\n")
     table = header + "\n".join(row(args.out, v) for v in points) + "\n"
     tmp = os.path.join(args.out, "landscape.md.tmp")
     with open(tmp, "w") as f:

@@ -165,13 +165,15 @@ void evaluate(const EvaluateOptions& o) {
   } else {
     const auto [lo, hi] = wilson_interval(summary.successes, summary.trials);
     const long near = summary.near_wall_trials, near_ok = summary.near_wall_successes;
-    std::cout << summary.successes << " captures in " << summary.trials << " trials: "
-              << fmt_num(100 * summary.success_rate()) << "% (95% CI " << fmt_num(100 * lo) << "-"
-              << fmt_num(100 * hi) << "%); near a wall " << near_ok << "/" << near
-              << ", open field " << summary.successes - near_ok << "/" << summary.trials - near
-              << "; " << summary.timeouts << " time-outs, " << summary.falls << " falls, "
-              << summary.ball_under_robot << " with the ball under the robot; "
-              << fmt_num(summary.robot_seconds) << " s of robot time" << std::endl;
+    std::cout << summary.successes << " captures in " << summary.trials
+              << " trials: " << fmt_fixed(100 * summary.success_rate(), 1) << "% (95% CI "
+              << fmt_fixed(100 * lo, 1) << "-" << fmt_fixed(100 * hi, 1) << "%), "
+              << summary.captures_under_chin << " with the ball under the chin; near a wall "
+              << near_ok << "/" << near << ", open field " << summary.successes - near_ok << "/"
+              << summary.trials - near << "; " << summary.timeouts << " time-outs, "
+              << summary.falls << " falls, " << summary.ball_under_robot
+              << " with the ball under the robot; " << fmt_fixed(summary.robot_seconds, 1)
+              << " s of robot time" << std::endl;
   }
 }
 

@@ -62,6 +62,7 @@ ojson result_line(const PlannedEvaluation& e, const std::vector<TrialOutcome>& t
     line["timeouts"] = sum.timeouts;
     line["falls"] = sum.falls;
     line["ball_under_robot"] = sum.ball_under_robot;
+    line["captures_under_chin"] = sum.captures_under_chin;
   }
   line["robot_seconds"] = robot_seconds;
   return line;

@@ -38,6 +38,9 @@ void CaptureMotion::start(const Robot& robot, WalkEngine* walk) {
   walk_ = walk;
   from_ = robot.servos().targets();
   crouch_ = capture_crouch(gait_, settings_, from_);
+  hold_tilt_deg_ = from_[JointId::neck_tilt];
+  hold_nod_deg_ = from_[JointId::head_nod];
+  hold_pan_deg_ = from_[JointId::neck_pan];
   lowering_ = walk_ == nullptr || settings_.walk_on_s <= 0;
   t_ = 0;
   done_ = captured_ = false;
@@ -46,16 +49,20 @@ void CaptureMotion::start(const Robot& robot, WalkEngine* walk) {
 
 bool CaptureMotion::step(Robot& robot) {
   if (done_) return true;
-  // The head is commanded all the way down at once (its servo's speed limit paces it); the legs
-  // blend from the walk's last targets into the crouch.
+  // The head is commanded all the way down once head_delay_s has passed (its servo's speed
+  // limit paces it), holding the tracker's last targets until then; the legs blend from the
+  // walk's last targets into the crouch.
+  const bool head_down = t_ >= settings_.head_delay_s - 1e-9;
+  const double tilt = head_down ? settings_.tilt_command_deg : hold_tilt_deg_;
+  const double nod = head_down ? settings_.nod_command_deg : hold_nod_deg_;
+  const double pan = head_down ? 0.0 : hold_pan_deg_;
   if (!lowering_ && t_ >= settings_.walk_on_s - 1e-9) {
     lowering_ = true;
     from_ = robot.servos().targets();
   }
   if (!lowering_) {
-    robot.set_targets_deg({{JointId::neck_tilt, settings_.tilt_command_deg},
-                           {JointId::head_nod, settings_.nod_command_deg},
-                           {JointId::neck_pan, 0.0}});
+    robot.set_targets_deg(
+        {{JointId::neck_tilt, tilt}, {JointId::head_nod, nod}, {JointId::neck_pan, pan}});
     walk_->step(robot);
     t_ += RobotModel::kFrameSeconds;
     return false;
@@ -69,6 +76,9 @@ bool CaptureMotion::step(Robot& robot) {
       target[j] = from_[j] + a * (crouch_[j] - from_[j]);
     }
   }
+  target[JointId::neck_tilt] = tilt;
+  target[JointId::head_nod] = nod;
+  target[JointId::neck_pan] = pan;
   robot.set_targets_deg(target);
   t_ += RobotModel::kFrameSeconds;
   if (t_ >= settings_.settle_s - 1e-9) {

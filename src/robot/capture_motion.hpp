@@ -28,6 +28,9 @@ struct CaptureSettings {
   // they are to the crouch over lower_s.
   double walk_on_s = 0.2;
   double lower_s = 0.2;
+  // The head is commanded down this long after the motion starts (until then it holds the
+  // tracker's last targets). 0: at once, so that it is down before the crouch ends.
+  double head_delay_s = 0;
   double tilt_command_deg = -75;  // chin to chest: the tilt joint's lower limit
   // With the tilt at -75 the nod places the chin: at 0 its centre comes down 6 mm in front of the
   // top of a ball held against the chest slope, so its push drives the ball into the chest.
@@ -68,6 +71,7 @@ class CaptureMotion {
   CaptureSettings settings_;
   WalkEngine* walk_ = nullptr;
   JointAngles from_{}, crouch_{};
+  double hold_tilt_deg_ = 0, hold_nod_deg_ = 0, hold_pan_deg_ = 0;  // the head before head_delay_s
   bool lowering_ = false;
   double t_ = 0;
   bool done_ = false, captured_ = false;

@@ -238,6 +238,39 @@ bool Robot::geom_touching(int geom) const {
 
 bool Robot::chin_contact() const { return geom_touching(model_->chin_geom()); }
 
+BallTouch Robot::ball_touch() const {
+  BallTouch out;
+  if (!model_->has_ball()) return out;
+  const mjModel* m = model_->model();
+  const int ball = model_->ball_body(), torso = model_->torso_body(),
+            chin_body = m->geom_bodyid[model_->chin_geom()];
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    if (c.dist > 0) continue;
+    int other = -1;
+    if (m->geom_bodyid[c.geom1] == ball) other = c.geom2;
+    if (m->geom_bodyid[c.geom2] == ball) other = c.geom1;
+    if (other < 0 || !model_->is_robot_geom(other)) continue;
+    const int body = m->geom_bodyid[other];
+    if (body == torso) {
+      out.torso = true;
+    } else if (body == chin_body) {
+      out.chin = true;
+    } else {
+      // The head chain is the head body and the links between it and the torso (neck, pan).
+      bool on_head = false;
+      for (int b = model_->head_body(); b > 0 && b != torso; b = m->body_parentid[b])
+        on_head = on_head || b == body;
+      if (on_head) {
+        out.head = true;
+      } else {
+        out.leg = true;
+      }
+    }
+  }
+  return out;
+}
+
 std::array<bool, kNumLegs> Robot::paw_contacts() const {
   std::array<bool, kNumLegs> out{};
   for (Leg leg : kLegs) out[index(leg)] = geom_touching(model_->foot_geom(leg));

@@ -10,6 +10,7 @@
 #include <memory>
 #include <utility>
 
+#include "robot/ball_touch.hpp"
 #include "robot/joints.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/model.hpp"
@@ -93,6 +94,9 @@ class Robot {
   // Contact of the chin geom / a foot ball with anything (a chin or paw switch pressed).
   bool chin_contact() const;
   std::array<bool, kNumLegs> paw_contacts() const;
+  // Which parts of the robot the ball touches now (robot/ball_touch.hpp); all false without a
+  // ball.
+  BallTouch ball_touch() const;
   bool fallen() const;
   // The ERS-7's 3-axis accelerometer in the torso: the specific force (acceleration minus
   // gravity, m/s^2) in the body frame, averaged over the last 8 ms frame (the sensor is read

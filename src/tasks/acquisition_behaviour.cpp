@@ -56,6 +56,7 @@ void AcquisitionBehaviour::begin_trial() {
   attempt_percept_ = {};
   attempt_truth_ = {};
   sensed_truth_.reset();
+  sensed_touch_ = {};
   search_.start(last_seen_sign_);
 }
 
@@ -165,6 +166,7 @@ BehaviourFrame AcquisitionBehaviour::step() {
       if (capture_.step(robot_)) {
         captured_ = capture_.captured();
         sensed_truth_ = true_ball();
+        sensed_touch_ = robot_.ball_touch();
         out.events.push_back(captured_ ? "success" : "failure");
         if (captured_) {
           // Fig. 4 lines 13-16: kick toward the side the field centre lies on (away from the wall).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "robot/ball_search.hpp"
+#include "robot/ball_touch.hpp"
 #include "robot/capture_motion.hpp"
 #include "robot/ground_pose.hpp"
 #include "robot/head_tracker.hpp"
@@ -92,6 +93,9 @@ class AcquisitionBehaviour {
   // does not have, to tell a ball wedged under the chin from one the head merely rests on. None
   // before the capture motion's sensing (no attempt yet, or a fall during it).
   const std::optional<BallPolar>& sensed_truth() const { return sensed_truth_; }
+  // What the ball touched then (ground truth as well): a ball trapped under the chin is pressed
+  // against the chest; one the head rests on further out touches the head only.
+  const BallTouch& sensed_touch() const { return sensed_touch_; }
 
  private:
   void approach(BehaviourFrame& out, bool new_frame);
@@ -120,6 +124,7 @@ class AcquisitionBehaviour {
   BallPercept attempt_percept_{};
   BallPolar attempt_truth_{};
   std::optional<BallPolar> sensed_truth_;
+  BallTouch sensed_touch_{};
 };
 
 }  // namespace laylearn

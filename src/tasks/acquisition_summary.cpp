@@ -4,6 +4,17 @@
 
 namespace laylearn {
 
+namespace {
+
+// The trial record's sensed_true_distance_mm within kUnderChinMaxDistanceMm (records older than
+// the key: false).
+bool under_chin(const TrialOutcome& t) {
+  const auto it = t.detail.find("sensed_true_distance_mm");
+  return it != t.detail.end() && it->is_number() && it->get<double>() <= kUnderChinMaxDistanceMm;
+}
+
+}  // namespace
+
 void AcquisitionSummary::add(const TrialOutcome& t) {
   const bool ok = t.value > 0.5;
   ++trials;
@@ -16,6 +27,7 @@ void AcquisitionSummary::add(const TrialOutcome& t) {
   timeouts += t.detail.value("timed_out", false);
   falls += t.detail.value("fell", false);
   ball_under_robot += t.detail.value("ball_under_robot", false);
+  if (ok) captures_under_chin += under_chin(t);
   robot_seconds += t.robot_seconds;
 }
 
@@ -43,6 +55,7 @@ nlohmann::ordered_json AcquisitionSummary::to_json() const {
   j["timeouts"] = timeouts;
   j["falls"] = falls;
   j["ball_under_robot"] = ball_under_robot;
+  j["captures_under_chin"] = captures_under_chin;
   j["robot_seconds"] = robot_seconds;
   return j;
 }

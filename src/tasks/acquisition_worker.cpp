@@ -175,6 +175,13 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
       if (const auto& sensed = behaviour.sensed_truth()) {
         o.detail["sensed_true_distance_mm"] = r1(sensed->distance_mm);
         o.detail["sensed_true_angle_deg"] = r1(sensed->angle_deg);
+        const BallTouch& touch = behaviour.sensed_touch();
+        nlohmann::json parts = nlohmann::json::array();
+        if (touch.torso) parts.push_back("chest");
+        if (touch.chin) parts.push_back("chin");
+        if (touch.head) parts.push_back("head");
+        if (touch.leg) parts.push_back("leg");
+        o.detail["sensed_ball_touches"] = parts;
       }
     }
     if (on_trial) on_trial(k, o);

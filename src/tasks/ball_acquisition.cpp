@@ -81,7 +81,8 @@ BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
 CaptureSettings read_capture_settings(const ConfigNode& node) {
   node.expect_map();
   node.check_keys({"crouch", "front_foot_drop_mm", "hind_foot_drop_mm", "walk_on_s", "lower_s",
-                   "tilt_command_deg", "nod_command_deg", "settle_s", "captured_above_tilt_deg"});
+                   "head_delay_s", "tilt_command_deg", "nod_command_deg", "settle_s",
+                   "captured_above_tilt_deg"});
   CaptureSettings c;
   const auto in = [&](const char* key, double& v, double lo, double hi, const char* what) {
     v = node.get_double(key, v);
@@ -94,6 +95,7 @@ CaptureSettings read_capture_settings(const ConfigNode& node) {
   in("hind_foot_drop_mm", c.hind_foot_drop_mm, 60, 130, "a foot drop below J1 (mm)");
   in("walk_on_s", c.walk_on_s, 0, 2, "a time (s)");
   in("lower_s", c.lower_s, 0, 2, "a time (s)");
+  in("head_delay_s", c.head_delay_s, 0, 2, "a time (s)");
   in("tilt_command_deg", c.tilt_command_deg, -75, 0, "a neck tilt (deg)");
   in("nod_command_deg", c.nod_command_deg, -15, 45, "a head nod (deg)");
   in("captured_above_tilt_deg", c.captured_above_tilt_deg, -75, 0, "a neck tilt (deg)");
@@ -102,6 +104,12 @@ CaptureSettings read_capture_settings(const ConfigNode& node) {
     node.at("settle_s").fail("a time no shorter than walk_on_s + lower_s (" +
                                  fmt_num(c.walk_on_s + c.lower_s) + " s)",
                              fmt_num(c.settle_s));
+  }
+  if (c.settle_s <= c.head_delay_s) {
+    node.at("settle_s")
+        .fail("a time longer than head_delay_s (" + fmt_num(c.head_delay_s) +
+                  " s), so that the head is down when the tilt is read",
+              fmt_num(c.settle_s));
   }
   return c;
 }

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -71,7 +73,7 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
   EXPECT_EQ(last_trial, 13);
   // --trials-out: one line per trial, in order, agreeing with the summary.
   std::istringstream per_trial(read(dir_ / "o1.jsonl"));
-  int rows = 0, ok = 0, near = 0;
+  int rows = 0, ok = 0, near = 0, under_chin = 0;
   for (std::string line; std::getline(per_trial, line); ++rows) {
     const auto x = nlohmann::json::parse(line);
     EXPECT_EQ(x["evaluation"], rows < 12 ? 0 : 1);
@@ -90,11 +92,23 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
       EXPECT_GT(x["sensed_true_distance_mm"].get<double>(), 0.0) << line;
       EXPECT_LT(x["sensed_true_distance_mm"].get<double>(), 200.0) << line;
       EXPECT_LT(std::abs(x["sensed_true_angle_deg"].get<double>()), 90.0) << line;
+      under_chin += x["sensed_true_distance_mm"].get<double>() <= 100.0;
+    }
+    if (x.contains("sensed_true_distance_mm")) {
+      // What the ball touched when the tilt was read: named parts of the robot, each once.
+      ASSERT_TRUE(x["sensed_ball_touches"].is_array()) << line;
+      std::set<std::string> parts;
+      for (const auto& part : x["sensed_ball_touches"]) {
+        const std::string name = part.get<std::string>();
+        EXPECT_TRUE(name == "chest" || name == "chin" || name == "head" || name == "leg") << line;
+        EXPECT_TRUE(parts.insert(name).second) << line;
+      }
     }
   }
   EXPECT_EQ(rows, 14);
   EXPECT_EQ(ok, k);
   EXPECT_EQ(near, j["near_wall"]["trials"].get<int>());
+  EXPECT_EQ(under_chin, j["captures_under_chin"].get<int>());
 }
 
 TEST_F(AcquisitionCommand, BadInputExitsWithStatusTwo) {

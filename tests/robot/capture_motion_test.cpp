@@ -47,20 +47,23 @@ struct Capture {
   bool captured;
   double tilt_deg;
   Vec3mm ball_start, ball_end;
+  BallTouch touch;  // when the tilt was read
 };
 
 Capture standing_capture(double x, double y, double heading, double ahead_mm, double left_mm,
-                         double start_tilt_deg = 0) {
+                         double start_tilt_deg = 0, CaptureSettings settings = {}) {
   Robot robot(field());
   JointAngles stance = WalkEngine(gait()).stance(default_stance());
   stance[JointId::neck_tilt] = start_tilt_deg;
   const auto [bx, by] = ahead_of(x, y, heading, ahead_mm, left_mm);
   robot.reset(x, y, heading, stance, bx, by);
   const Vec3mm start = ball_in_body(robot);
-  CaptureMotion m(gait());
+  CaptureMotion m(gait(), settings);
   m.start(robot);
+  BallTouch touch;
   while (!m.step(robot)) robot.step_frame();
-  return {m.captured(), m.sensed_tilt_deg(), start, ball_in_body(robot)};
+  touch = robot.ball_touch();
+  return {m.captured(), m.sensed_tilt_deg(), start, ball_in_body(robot), touch};
 }
 
 TEST(CaptureMotion, ABallInFrontOfTheChestIsTrappedAndSensed) {
@@ -75,6 +78,9 @@ TEST(CaptureMotion, ABallInFrontOfTheChestIsTrappedAndSensed) {
         EXPECT_GT(c.tilt_deg, -70.0);
         // Held where it was, not pushed off: within 40 mm of its start.
         EXPECT_LT(std::hypot(c.ball_end.x - c.ball_start.x, c.ball_end.y - c.ball_start.y), 40.0);
+        // Under the chin.
+        EXPECT_TRUE(c.touch.chin) << "ahead " << ahead << " left " << left;
+        EXPECT_FALSE(c.touch.leg);
       }
     }
   }
@@ -113,7 +119,58 @@ TEST(CaptureMotion, ABall250MmAwayIsNotCaptured) {
     EXPECT_LT(c.tilt_deg, -73.0);
     // The head came down short of it: it was neither trapped nor drawn in.
     EXPECT_GT(c.ball_end.x, 67.5 + 250 - 10);
+    EXPECT_FALSE(c.touch.torso || c.touch.head || c.touch.chin || c.touch.leg);
   }
+}
+
+TEST(CaptureMotion, TheHeadWaitsForItsDelayThenGoesDown) {
+  Robot robot(field());
+  JointAngles stance = WalkEngine(gait()).stance(default_stance());
+  stance[JointId::neck_tilt] = -30;
+  stance[JointId::head_nod] = -15;
+  robot.reset(0, 0, 0, stance, 2000, 1300);
+  CaptureSettings s;
+  s.head_delay_s = 0.3;
+  CaptureMotion m(gait(), s);
+  m.start(robot);
+  double t = 0;
+  while (!m.step(robot)) {
+    const JointAngles& target = robot.servos().targets();
+    if (t < 0.3 - 1e-9) {
+      EXPECT_DOUBLE_EQ(target[JointId::neck_tilt], -30) << "t " << t;
+      EXPECT_DOUBLE_EQ(target[JointId::head_nod], -15) << "t " << t;
+    } else {
+      EXPECT_DOUBLE_EQ(target[JointId::neck_tilt], -75) << "t " << t;
+      EXPECT_DOUBLE_EQ(target[JointId::head_nod], 0) << "t " << t;
+    }
+    robot.step_frame();
+    t += RobotModel::kFrameSeconds;
+  }
+  EXPECT_FALSE(m.captured());
+  EXPECT_LT(m.sensed_tilt_deg(), -73.0);
+}
+
+TEST(CaptureMotion, AHeadSetDownOnTheTopOfABallFurtherOutStallsTheTiltToo) {
+  // The crawl's capture (docs/results/acquisition.md): a ball 125 mm ahead of the neck base, a
+  // head's reach out and clear of the chest, with the head at the tracker's -40 deg. The head
+  // is down before the crouch ends, the crouch sets it on the ball's top and pushes the tilt
+  // back above the threshold: the paper's rule senses a capture though the ball is not under
+  // the chin. With the head lowered only after the crouch it is sensed as well.
+  for (const double delay : {0.0, 0.4}) {
+    CaptureSettings s;
+    s.head_delay_s = delay;
+    const Capture c = standing_capture(0, 0, 0, 125, 0, -40, s);
+    EXPECT_TRUE(c.captured) << "delay " << delay << " tilt " << c.tilt_deg;
+    EXPECT_GT(c.ball_end.x, 170.0) << "delay " << delay << ": not drawn in to the chest";
+    // Out in front of the chest, not against it.
+    EXPECT_FALSE(c.touch.torso) << "delay " << delay;
+    EXPECT_TRUE(c.touch.head || c.touch.chin) << "delay " << delay;
+  }
+  // Without the crouch the head meets no ball there.
+  CaptureSettings flat;
+  flat.crouch = false;
+  const Capture c = standing_capture(0, 0, 0, 125, 0, -40, flat);
+  EXPECT_FALSE(c.captured) << "tilt " << c.tilt_deg;
 }
 
 TEST(WalkIntoBall, WithoutLoweringTheHeadTheRobotPushesTheBallAway) {

@@ -58,15 +58,19 @@ TEST(AcquisitionBehaviour, TheNodFirstKeepsABallInViewCloser) {
 
 TEST(CaptureSettings, ReadFromTheTasksCaptureMap) {
   const CaptureSettings c = read_capture_settings(ConfigNode::parse(
-      "{crouch: false, walk_on_s: 0.1, lower_s: 0.15, nod_command_deg: 5, settle_s: 0.7}", "t.yaml"));
+      "{crouch: false, walk_on_s: 0.1, lower_s: 0.15, head_delay_s: 0.25, nod_command_deg: 5, "
+      "settle_s: 0.7}",
+      "t.yaml"));
+  EXPECT_DOUBLE_EQ(c.head_delay_s, 0.25);
   EXPECT_FALSE(c.crouch);
   EXPECT_DOUBLE_EQ(c.walk_on_s, 0.1);
   EXPECT_DOUBLE_EQ(c.lower_s, 0.15);
   EXPECT_DOUBLE_EQ(c.nod_command_deg, 5);
   EXPECT_DOUBLE_EQ(c.settle_s, 0.7);
   EXPECT_DOUBLE_EQ(c.tilt_command_deg, -75);  // the default
-  for (const char* bad : {"{nod_command_deg: 60}", "{walk_on_s: -1}", "{settle_s: 0.3}",
-                          "{crouch: 3}", "{chin: 1}"}) {
+  for (const char* bad :
+       {"{nod_command_deg: 60}", "{walk_on_s: -1}", "{settle_s: 0.3}", "{crouch: 3}", "{chin: 1}",
+        "{head_delay_s: -0.1}", "{head_delay_s: 0.8}"}) {
     EXPECT_THROW(read_capture_settings(ConfigNode::parse(bad, "t.yaml")), InputError) << bad;
   }
 }

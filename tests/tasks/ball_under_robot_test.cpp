@@ -71,10 +71,10 @@ TEST(AcquisitionSummary, CountsEveryOutcome) {
     return t;
   };
   const std::vector<TrialOutcome> trials = {
-      trial(true, {{"near_wall", true}, {"attempted", true}}),
+      trial(true, {{"near_wall", true}, {"attempted", true}, {"sensed_true_distance_mm", 56.0}}),
       trial(false, {{"near_wall", false}, {"timed_out", true}, {"ball_under_robot", true}}),
-      trial(false, {{"attempted", true}, {"fell", true}}),
-      trial(true, {{"attempted", true}}),
+      trial(false, {{"attempted", true}, {"fell", true}, {"sensed_true_distance_mm", 60.0}}),
+      trial(true, {{"attempted", true}, {"sensed_true_distance_mm", 126.0}}),
   };
   const AcquisitionSummary s = AcquisitionSummary::of(trials);
   EXPECT_EQ(s.trials, 4);
@@ -85,11 +85,15 @@ TEST(AcquisitionSummary, CountsEveryOutcome) {
   EXPECT_EQ(s.timeouts, 1);
   EXPECT_EQ(s.falls, 1);
   EXPECT_EQ(s.ball_under_robot, 1);
+  // Captures only: the failed trial's close ball is not one, nor the head resting on one 126 mm
+  // out.
+  EXPECT_EQ(s.captures_under_chin, 1);
   EXPECT_DOUBLE_EQ(s.robot_seconds, 40);
   const auto j = s.to_json();
   EXPECT_EQ(j["open_field"]["trials"], 3);
   EXPECT_EQ(j["open_field"]["successes"], 1);
   EXPECT_DOUBLE_EQ(j["success_rate"].get<double>(), 0.5);
+  EXPECT_EQ(j["captures_under_chin"], 1);
   // Wilson's interval for 2 of 4 at z = 1.96 (hand-worked): 0.5 -+ 0.3750.
   EXPECT_NEAR(j["ci95"][0].get<double>(), 0.1500, 1e-4);
   EXPECT_NEAR(j["ci95"][1].get<double>(), 0.8500, 1e-4);
