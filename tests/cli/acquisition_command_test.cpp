@@ -41,6 +41,8 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
   const auto j = nlohmann::json::parse(one.out);
   EXPECT_EQ(j["trials"], 14);
   const int k = j["successes"];
+  // The per-trial checks of a capture below need one (9 of these 14 on the present model).
+  EXPECT_GT(k, 0);
   EXPECT_DOUBLE_EQ(j["success_rate"].get<double>(), k / 14.0);
   EXPECT_LE(j["ci95"][0].get<double>(), k / 14.0);
   EXPECT_GE(j["ci95"][1].get<double>(), k / 14.0);

@@ -1,0 +1,1 @@
+head_delay_s: 0.4
