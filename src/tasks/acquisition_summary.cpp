@@ -6,9 +6,11 @@ namespace laylearn {
 
 namespace {
 
-// The trial record's sensed_true_distance_mm within kUnderChinMaxDistanceMm (records older than
-// the key: false).
+// A capture under the chin: the record's flag, or for records written before it (with
+// sensed_true_distance_mm) the same rule applied to the distance.
 bool under_chin(const TrialOutcome& t) {
+  if (const auto flag = t.detail.find("captured_under_chin"); flag != t.detail.end())
+    return flag->is_boolean() && flag->get<bool>();
   const auto it = t.detail.find("sensed_true_distance_mm");
   return it != t.detail.end() && it->is_number() && it->get<double>() <= kUnderChinMaxDistanceMm;
 }

@@ -1,5 +1,7 @@
 #include "tasks/acquisition_worker.hpp"
 
+#include "tasks/acquisition_summary.hpp"
+
 #include <cmath>
 #include <optional>
 #include <string>
@@ -8,6 +10,7 @@
 #include "field/geometry.hpp"
 #include "robot/body_trace.hpp"
 #include "robot/walk_engine.hpp"
+#include "tasks/acquisition_summary.hpp"
 #include "tasks/ball_under_robot.hpp"
 
 namespace laylearn {
@@ -164,6 +167,11 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
     o.detail["timed_out"] = timed_out;
     o.detail["fell"] = fell;
     o.detail["ball_under_robot"] = under.detected();
+    // A capture whose ball lay under the chin when the tilt was read (ground truth,
+    // docs/acquisition.md "Captures under the chin"); false for every other trial.
+    const auto& sensed = behaviour.sensed_truth();
+    o.detail["captured_under_chin"] = behaviour.captured() && sensed.has_value() &&
+                                      r1(sensed->distance_mm) <= kUnderChinMaxDistanceMm;
     if (behaviour.attempted()) {
       o.detail["time_to_attempt_s"] = std::round(attempt_t * 1000) / 1000;
       o.detail["attempt_percept_distance_mm"] = r1(behaviour.attempt_percept().ball.distance_mm);
@@ -172,7 +180,7 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
       o.detail["attempt_true_distance_mm"] = r1(behaviour.attempt_truth().distance_mm);
       o.detail["attempt_true_angle_deg"] = r1(behaviour.attempt_truth().angle_deg);
       o.detail["sensed_tilt_deg"] = r1(behaviour.sensed_tilt_deg());
-      if (const auto& sensed = behaviour.sensed_truth()) {
+      if (sensed) {
         o.detail["sensed_true_distance_mm"] = r1(sensed->distance_mm);
         o.detail["sensed_true_angle_deg"] = r1(sensed->angle_deg);
         const BallTouch& touch = behaviour.sensed_touch();

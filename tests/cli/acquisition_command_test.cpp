@@ -94,7 +94,12 @@ TEST_F(AcquisitionCommand, TheResultIsTheSameWithOneAndTwoRobots) {
       EXPECT_GT(x["sensed_true_distance_mm"].get<double>(), 0.0) << line;
       EXPECT_LT(x["sensed_true_distance_mm"].get<double>(), 200.0) << line;
       EXPECT_LT(std::abs(x["sensed_true_angle_deg"].get<double>()), 90.0) << line;
-      under_chin += x["sensed_true_distance_mm"].get<double>() <= 100.0;
+      EXPECT_EQ(x["captured_under_chin"].get<bool>(),
+                x["sensed_true_distance_mm"].get<double>() <= 100.0)
+          << line;
+      under_chin += x["captured_under_chin"].get<bool>();
+    } else {
+      EXPECT_FALSE(x["captured_under_chin"].get<bool>()) << line;
     }
     if (x.contains("sensed_true_distance_mm")) {
       // What the ball touched when the tilt was read: named parts of the robot, each once.

@@ -99,5 +99,22 @@ TEST(AcquisitionSummary, CountsEveryOutcome) {
   EXPECT_NEAR(j["ci95"][1].get<double>(), 0.8500, 1e-4);
 }
 
+TEST(AcquisitionSummary, TheUnderChinFlagIsTheVerdictWhereTheRecordHasIt) {
+  const auto capture = [](nlohmann::json detail) {
+    TrialOutcome t;
+    t.value = 1;
+    t.detail = std::move(detail);
+    return t;
+  };
+  const std::vector<TrialOutcome> trials = {
+      capture({{"captured_under_chin", true}, {"sensed_true_distance_mm", 99.0}}),
+      capture({{"captured_under_chin", false}, {"sensed_true_distance_mm", 50.0}}),
+      capture({{"sensed_true_distance_mm", 100.0}}),  // an older record: the rule, at its bound
+      capture({{"sensed_true_distance_mm", 100.1}}),
+      capture(nlohmann::json::object()),
+  };
+  EXPECT_EQ(AcquisitionSummary::of(trials).captures_under_chin, 2);
+}
+
 }  // namespace
 }  // namespace laylearn
