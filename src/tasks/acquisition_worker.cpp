@@ -157,7 +157,11 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
       trace += trace_line(t, k, robot_, behaviour, pending, bodies).dump() + "\n";
 
     TrialOutcome o;
-    o.value = behaviour.captured() ? 1.0 : 0.0;
+    const auto& sensed = behaviour.sensed_truth();
+    const bool under_chin = behaviour.captured() && sensed.has_value() &&
+                            r1(sensed->distance_mm) <= kUnderChinMaxDistanceMm;
+    const bool success = s.reward == AcquisitionReward::sensor ? behaviour.captured() : under_chin;
+    o.value = success ? 1.0 : 0.0;
     o.robot_seconds = t - t0;
     o.detail["near_wall"] = wall_mm < s.near_wall_mm;
     o.detail["ball_wall_mm"] = r1(wall_mm);
@@ -169,9 +173,7 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
     o.detail["ball_under_robot"] = under.detected();
     // A capture whose ball lay under the chin when the tilt was read (ground truth,
     // docs/acquisition.md "Captures under the chin"); false for every other trial.
-    const auto& sensed = behaviour.sensed_truth();
-    o.detail["captured_under_chin"] = behaviour.captured() && sensed.has_value() &&
-                                      r1(sensed->distance_mm) <= kUnderChinMaxDistanceMm;
+    o.detail["captured_under_chin"] = under_chin;
     if (behaviour.attempted()) {
       o.detail["time_to_attempt_s"] = std::round(attempt_t * 1000) / 1000;
       o.detail["attempt_percept_distance_mm"] = r1(behaviour.attempt_percept().ball.distance_mm);

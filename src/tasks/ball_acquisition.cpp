@@ -49,7 +49,8 @@ std::unique_ptr<Worker> BallAcquisition::make_worker() const {
 
 BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
                                                        const std::filesystem::path& config_dir) {
-  node.check_keys({"name", "gait", "mode", "time_limit_s", "near_wall_mm", "perception", "capture"});
+  node.check_keys(
+      {"name", "gait", "mode", "reward", "time_limit_s", "near_wall_mm", "perception", "capture"});
   BallAcquisitionSettings s;
   // A gait file or the gait inline (the path-free form for robots on other machines).
   s.gait = gait_from_config(read_policy_setting(node.at("gait"), config_dir).policy);
@@ -61,6 +62,16 @@ BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
       s.mode = AcquisitionMode::reset;
     } else {
       m->fail("continuous or reset");
+    }
+  }
+  if (auto r = node.get("reward")) {
+    const std::string v = r->as_string();
+    if (v == "sensor") {
+      s.reward = AcquisitionReward::sensor;
+    } else if (v == "under_chin") {
+      s.reward = AcquisitionReward::under_chin;
+    } else {
+      r->fail("sensor or under_chin");
     }
   }
   s.time_limit_s = node.get_double("time_limit_s", s.time_limit_s);

@@ -31,9 +31,15 @@ enum class AcquisitionMode {
   reset,       // placed at random before every trial
 };
 
+// What a trial's value is: the robot's own verdict, the paper's (the tilt sensor reports a
+// capture), or, for simulation studies of what that rule costs, a capture whose ball was under
+// the chin when the tilt was read (ground truth no robot has; docs/acquisition.md).
+enum class AcquisitionReward { sensor, under_chin };
+
 struct BallAcquisitionSettings {
   GaitParams gait;  // the frozen lower layer, from a gait file or written inline
   AcquisitionMode mode = AcquisitionMode::continuous;
+  AcquisitionReward reward = AcquisitionReward::sensor;
   // A trial that has not reached a capture attempt after this much robot time is a failure.
   double time_limit_s = 60;
   // A trial starts "near a wall" when the ball's centre is closer than this to a wall face.

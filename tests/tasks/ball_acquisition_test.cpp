@@ -28,9 +28,10 @@ const BallAcquisition& task() {
 TEST(BallAcquisitionSettings, ReadFromTheTaskNode) {
   const BallAcquisitionSettings s = read_ball_acquisition_settings(
       task_node("{name: ball_acquisition, gait: gait-initial.yaml, mode: reset, time_limit_s: 30, "
-                "near_wall_mm: 150, perception: perception.yaml}"),
+                "near_wall_mm: 150, perception: perception.yaml, reward: under_chin}"),
       kConfigs);
   EXPECT_EQ(s.mode, AcquisitionMode::reset);
+  EXPECT_EQ(s.reward, AcquisitionReward::under_chin);
   EXPECT_EQ(s.time_limit_s, 30);
   EXPECT_EQ(s.near_wall_mm, 150);
   EXPECT_EQ(s.gait.locus_time, read_gait_file(initial_gait_path()).locus_time);
@@ -42,6 +43,7 @@ TEST(BallAcquisitionSettings, BadSettingsAreRefused) {
        {"{name: ball_acquisition}",                           // no gait
         "{name: ball_acquisition, gait: no-such-gait.yaml}",  // missing file
         "{name: ball_acquisition, gait: gait-initial.yaml, mode: sometimes}",
+        "{name: ball_acquisition, gait: gait-initial.yaml, reward: tilt}",
         "{name: ball_acquisition, gait: gait-initial.yaml, time_limit_s: 0}",
         "{name: ball_acquisition, gait: gait-initial.yaml, near_wall: 200}",
         "{name: ball_acquisition, gait: gait-initial.yaml, perception: nope.yaml}"}) {
@@ -135,6 +137,34 @@ TEST(BallAcquisition, AnEvaluationIsTheSameOnAFreshAndOnAReusedRobot) {
   // A different seed is a different world.
   const auto other = task().make_worker()->evaluate(p, 1, Seed(8), nullptr);
   EXPECT_NE(other[0].detail["ball_wall_mm"], fresh[0].detail["ball_wall_mm"]);
+}
+
+TEST(BallAcquisition, TheUnderChinRewardCountsOnlyCapturesUnderTheChin) {
+  // Random search's crawl (docs/results/acquisition.md, "What the crawl's capture is") on the
+  // hand-tuned gait: the sensor reports captures whose ball is a head's length out. With the
+  // under-chin reward the same trials (the kick follows the sensor either way) are worth nothing.
+  const ParameterSpace& space = acquisition_space();
+  Policy crawl = space.initial();
+  const std::vector<double> values = {548, 0.093, 16, 129, 145};
+  for (std::size_t i = 0; i < values.size(); ++i) crawl[static_cast<Eigen::Index>(i)] = values[i];
+  const auto oracle =
+      make_task(task_node("{name: ball_acquisition, gait: gait-initial.yaml, reward: under_chin}"),
+                space, kConfigs);
+  const Seed seed = Seed(11).child("evaluate").child(0);
+  const auto sensed = task().make_worker()->evaluate(crawl, 4, seed, nullptr);
+  const auto truth = oracle->make_worker()->evaluate(crawl, 4, seed, nullptr);
+  ASSERT_EQ(sensed.size(), 4u);
+  ASSERT_EQ(truth.size(), 4u);
+  int sensor_captures = 0;
+  for (std::size_t k = 0; k < sensed.size(); ++k) {
+    // The same trial: only its value differs.
+    EXPECT_EQ(sensed[k].detail, truth[k].detail) << "trial " << k;
+    EXPECT_EQ(truth[k].value, truth[k].detail["captured_under_chin"].get<bool>() ? 1.0 : 0.0);
+    EXPECT_EQ(sensed[k].detail["captured_under_chin"].get<bool>(), false) << "trial " << k;
+    sensor_captures += sensed[k].value > 0.5;
+    EXPECT_EQ(truth[k].value, 0.0) << "trial " << k;
+  }
+  EXPECT_GT(sensor_captures, 0) << "the crawl's head-on-ball captures";
 }
 
 TEST(BallAcquisition, ASpaceWithoutTheFiveParametersIsRefused) {
