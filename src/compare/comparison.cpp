@@ -194,7 +194,9 @@ ComparisonFiles run_comparison(const CompareRequest& r, std::ostream& progress,
                      .measure_block_trials = plan.measure_block_trials,
                      .initial_scores = {},
                      .learners = {},
-                     .learners_to_run = {}};
+                     .learners_to_run = {},
+                     // The score is the mean of the trials' values, so it lies in their range.
+                     .score_range = task->trial_value_range()};
   const ComparisonFiles files{r.out / "comparison.json", r.out / "comparison.md",
                               r.out / "comparison.svg"};
   // The files are written as each learner finishes, partial until the last one has: a long

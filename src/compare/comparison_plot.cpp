@@ -1,5 +1,6 @@
 #include "compare/comparison_plot.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -22,15 +23,20 @@ const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
 std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 
 // The mean curve as a step function (the recommendation holds until the next one), drawn on to
-// x_end: columns trials, mean, band low, band high.
-std::string curve_data(const ojson& curve, double x_end) {
+// x_end: columns trials, mean, band low, band high; the band cut to `range` ([lo, hi], or null
+// for none): a t-interval of a success rate can reach below 0 or above 1, the rate cannot.
+std::string curve_data(const ojson& curve, double x_end, const ojson& range) {
   std::ostringstream s;
   const ojson* last = nullptr;
+  const auto inside = [&](double v) {
+    return range.is_array() ? std::clamp(v, range[0].get<double>(), range[1].get<double>()) : v;
+  };
   auto row = [&](double x, const ojson& p) {
     const ojson& ci = p["ci95"];
     const std::string mean = fmt_num(p["score"].get<double>());
-    s << fmt_num(x) << " " << mean << " " << (ci.is_null() ? mean : fmt_num(ci[0].get<double>()))
-      << " " << (ci.is_null() ? mean : fmt_num(ci[1].get<double>())) << "\n";
+    s << fmt_num(x) << " " << mean << " "
+      << (ci.is_null() ? mean : fmt_num(inside(ci[0].get<double>()))) << " "
+      << (ci.is_null() ? mean : fmt_num(inside(ci[1].get<double>()))) << "\n";
   };
   for (const ojson& p : curve) {
     const double x = p["trials"].get<double>();
@@ -71,7 +77,8 @@ void plot_comparison(const ojson& c, const fs::path& plot_dir, const fs::path& s
   std::size_t i = 0;
   for (const auto& [name, l] : c["learners"].items()) {
     const std::string file = name + ".dat";
-    write_file_atomically(plot_dir / file, curve_data(l["curve"], x_end));
+    write_file_atomically(plot_dir / file,
+                          curve_data(l["curve"], x_end, c.value("score_range", ojson())));
     const std::string colour = quoted(kColours[i++ % std::size(kColours)]);
     if (bands) {
       layers.push_back(quoted(file) + " using 1:3:4 with filledcurves lc rgb " + colour +

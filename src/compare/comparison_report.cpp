@@ -187,6 +187,8 @@ ojson comparison_json(const ComparisonInput& in) {
              {"layer", in.layer},
              {"task", in.task},
              {"score_unit", in.score_unit},
+             {"score_range",
+              in.score_range ? ojson::array({in.score_range->lo, in.score_range->hi}) : ojson()},
              {"seeds", seeds},
              {"budget_trials", in.budget_trials},
              {"trials_per_policy", in.trials_per_policy},

@@ -5,10 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "compare/comparison_measure.hpp"
+#include "core/task.hpp"
 
 namespace laylearn {
 
@@ -27,6 +29,9 @@ struct ComparisonInput {
   std::vector<double> initial_scores;  // the initial policy on each seed's fresh trials
   std::vector<LearnerOutcome> learners;       // the finished learners, in the plan's order
   std::vector<std::string> learners_to_run;  // planned, not yet finished: a partial comparison
+  // The interval every score lies in when the task has one (a success rate: [0, 1]): the plot's
+  // bands are drawn inside it, the intervals in the tables are left as computed.
+  std::optional<ValueRange> score_range;
 };
 
 // The fractions of the improvement reported in trials_to_fraction.

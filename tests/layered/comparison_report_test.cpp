@@ -2,6 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "compare/comparison_plot.hpp"
+#include "report/gnuplot.hpp"
+
 namespace laylearn {
 namespace {
 
@@ -68,6 +77,39 @@ TEST(ComparisonJson, FractionsAreOfTheImprovementToTheBestFinalLevel) {
 
 // When no learner ends above the initial policy, the fractions of an improvement would be levels
 // at or below the start, "reached" at 0 trials: none are given, and the page says why.
+TEST(ComparisonPlot, BandsStayInsideTheScoreRange) {
+  // Two seeds far apart: the t-interval of the mean (t = 12.7 for one degree of freedom) reaches
+  // far below 0 and above 1; a success rate cannot, so the drawn band stops at the range.
+  ComparisonInput in = input();
+  in.learners[1].runs = {run(0.9, {{0, 0, 0, 0.2}, {1, 40, 80, 0.9}}),
+                         run(0.1, {{0, 0, 0, 0.2}, {1, 40, 80, 0.1}})};
+  in.score_range = ValueRange{0, 1};
+  const auto c = comparison_json(in);
+  ASSERT_TRUE(c["score_range"].is_array());
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("laylearn-comparison-plot-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  plot_comparison(c, dir / "plot", dir / "comparison.svg", gnuplot_program());
+  std::ifstream dat(dir / "plot" / "policy_gradient.dat");
+  std::string line;
+  int rows = 0;
+  bool reached_the_bounds = false;
+  while (std::getline(dat, line)) {
+    std::istringstream cols(line);
+    double x = 0, mean = 0, lo = 0, hi = 0;
+    ASSERT_TRUE(cols >> x >> mean >> lo >> hi) << line;
+    EXPECT_GE(lo, 0.0) << line;
+    EXPECT_LE(hi, 1.0) << line;
+    reached_the_bounds = reached_the_bounds || (lo == 0.0 && hi == 1.0);
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
+  EXPECT_TRUE(reached_the_bounds);
+  // The tables keep the interval as computed.
+  EXPECT_LT(c["learners"]["policy_gradient"]["final_score_ci95"][0].get<double>(), 0.0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ComparisonJson, NoImprovementGivesNoFractions) {
   ComparisonInput in = input();
   in.initial_scores = {0.7, 0.7};
