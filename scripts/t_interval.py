@@ -3,8 +3,15 @@ s / sqrt(n), the t quantile from SciPy (Debian's python3-scipy), as the C++ side
 Boost.Math; not a table."""
 import math
 import statistics
+import sys
 
-from scipy.stats import t as student_t
+try:
+    from scipy.stats import t as student_t
+except ImportError:
+    print(f"{sys.argv[0]}: this script needs SciPy (Debian's python3-scipy, which "
+          f"scripts/install-deps.sh installs), and {sys.executable} cannot import it",
+          file=sys.stderr)
+    sys.exit(2)
 
 
 def t95(df):
