@@ -57,8 +57,8 @@ void plot_comparison(const ojson& c, const fs::path& plot_dir, const fs::path& s
   const double x_end = c["budget_trials"].get<double>() * 1.04;
   const bool bands = c["seeds"].size() > 1;
   std::ostringstream gp;
-  gp << "# Made by `laylearn compare`; re-plot with: cd " << quoted(plot_dir.string())
-     << " && gnuplot comparison.gp\n"
+  // No absolute path: the folder is often copied (docs/results/ holds such copies).
+  gp << "# Made by `laylearn compare`; re-plot in this folder with: gnuplot comparison.gp\n"
      << "set terminal svg size 960,600 font 'sans,13' background rgb 'white'\n"
      << "set output 'comparison.svg'\n"
      << "set title "

@@ -1,4 +1,4 @@
-# Made by `laylearn compare`; re-plot with: cd '/work/measure/compare-acquisition-3-2026-12-24/plot' && gnuplot comparison.gp
+# Made by `laylearn compare`; re-plot in this folder with: gnuplot comparison.gp
 set terminal svg size 960,600 font 'sans,13' background rgb 'white'
 set output 'comparison.svg'
 set title 'acquisition: score of the recommended policy (mean over seeds, 95% band)' noenhanced
