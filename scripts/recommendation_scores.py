@@ -11,7 +11,8 @@ script takes, for every run seed-k of each learner in COMPARISON_DIR/runs/, the 
 the run had made after T learning trials (the last iteration's `next_base` with at most T trials
 spent, iterations.jsonl) and scores it with `laylearn acquisition evaluate --trials N --seed
 SEED_BASE + k` (evaluations of 12 trials, each placing robot and ball anew), on the gait,
-perception file and mode of the comparison's task (its runs' config.yaml). Every policy of
+perception file, mode, capture settings and reward of the comparison's task (its runs'
+config.yaml). Every policy of
 seed k meets the same trials, so differences between learners on a seed are paired. The
 reference learner's recommendation at its last iteration (its final policy) is always scored.
 
@@ -64,7 +65,8 @@ def recommendations(run_dir):
 
 
 def acquisition_task(comparison_dir, run_dir, out):
-    """(gait file, perception file, mode) of the comparison's task, as `acquisition evaluate` takes them.
+    """(gait file, perception file, mode, capture file or None, reward) of the comparison's task, as
+    `acquisition evaluate` takes them.
 
     The run's config.yaml holds the task; its relative paths are relative to the folder of the
     config the comparison was started with (comparison.json's `config`)."""
@@ -104,7 +106,15 @@ def acquisition_task(comparison_dir, run_dir, out):
     for key, path in (("gait", gait_file), ("perception", perception)):
         if not os.path.isfile(path):
             fail(f"{config}: task.{key}: expected an existing file, found '{path}', which does not exist")
-    return gait_file, perception, str(task.get("mode", "continuous"))
+    capture_file = None
+    if "capture" in task:  # the capture motion's settings, inline in the task: a file for --capture
+        if not isinstance(task["capture"], dict):
+            fail(f"{config}: task.capture: expected a map of capture settings, found {task['capture']!r}")
+        capture_file = os.path.join(out, "capture.yaml")
+        with open(capture_file, "w") as f:
+            yaml.safe_dump(task["capture"], f, sort_keys=True)
+    return (gait_file, perception, str(task.get("mode", "continuous")), capture_file,
+            str(task.get("reward", "sensor")))
 
 
 def at_budget(recs, t):
@@ -113,17 +123,21 @@ def at_budget(recs, t):
 
 
 def evaluation_key(text, seed, trials, task):
-    """Names a kept evaluation: the policy file's text, seed and trials, the gait's and perception's contents, the mode."""
-    gait, perception, mode = task
+    """Names a kept evaluation: the policy file's text, seed and trials, the gait's and perception's
+    contents, the mode, and the capture settings and reward where they are not the defaults (so
+    that evaluations kept before those existed keep their names)."""
+    gait, perception, mode, capture, reward = task
     h = hashlib.sha256(f"{text}|{seed}|{trials}|{mode}|".encode())
-    for path in (gait, perception):
+    if reward != "sensor":
+        h.update(f"reward={reward}|".encode())
+    for path in (gait, perception) + ((capture,) if capture else ()):
         with open(path, "rb") as f:
             h.update(hashlib.sha256(f.read()).digest())
     return h.hexdigest()[:16]
 
 
 def evaluate(a, task, policy, seed, cache_dir):
-    gait, perception, mode = task
+    gait, perception, mode, capture, reward = task
     text = policy_text(policy)
     key = evaluation_key(text, seed, a.trials, task)
     result = os.path.join(cache_dir, f"{key}.json")
@@ -136,6 +150,10 @@ def evaluate(a, task, policy, seed, cache_dir):
     cmd = [a.laylearn, "acquisition", "evaluate", "--policy", policy_file, "--gait", gait,
            "--perception", perception, "--mode", mode, "--trials", str(a.trials), "--seed", str(seed),
            "--robots", str(a.robots), "--json"]
+    if capture:
+        cmd += ["--capture", capture]
+    if reward != "sensor":
+        cmd += ["--reward", reward]
     res = subprocess.run(cmd, capture_output=True, text=True)
     if res.returncode != 0:
         fail(f"{' '.join(cmd)} failed ({res.returncode}): {res.stderr.strip()}")
@@ -205,6 +223,7 @@ def main():
     summary = {"comparison": a.comparison_dir, "trials": a.trials, "seed_base": a.seed_base,
                "seeds": common, "reference": a.reference, "reference_final_trials": ref_final_t,
                "gait": shown(task[0], root), "perception": shown(task[1], root), "mode": task[2],
+               "capture": shown(task[3], root) if task[3] else None, "reward": task[4],
                "learners": {}}
     lines = [f"Each recommendation on {a.trials} fresh trials (evaluations of 12, `laylearn acquisition evaluate "
              f"--seed {a.seed_base}+k` for run seed k, the same trials for every policy of a seed); seeds "

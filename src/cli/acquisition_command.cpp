@@ -1,6 +1,7 @@
 // laylearn acquisition evaluate [--policy FILE] --gait FILE --trials N [--seed K] [--robots R]
-//                               [--mode continuous|reset] [--trace FILE [--trace-bodies camera|servo]] [--trials-out FILE]
-//                               [--perception FILE] [--capture FILE]
+//                               [--mode continuous|reset] [--trace FILE [--trace-bodies
+//                               camera|servo]] [--trials-out FILE]
+//                               [--perception FILE] [--capture FILE] [--reward sensor|under_chin]
 //                               [--json] [--backend threads|command|mpi ...]
 #include <nlohmann/json.hpp>
 
@@ -36,7 +37,7 @@ constexpr int kTrialsPerEvaluation = 12;  // as in learning (Fig. 4, n = 12)
 struct EvaluateOptions {
   std::optional<std::string> policy, trace, trials_out, perception, capture;
   std::optional<std::string> trace_bodies;
-  std::string gait, mode = "continuous";
+  std::string gait, mode = "continuous", reward = "sensor";
   int trials = 0, robots = 1;
   std::uint64_t seed = 1;
   bool json = false;
@@ -93,6 +94,7 @@ void evaluate(const EvaluateOptions& o) {
   task_yaml["name"] = "ball_acquisition";
   task_yaml["gait"] = std::filesystem::absolute(o.gait).lexically_normal().string();
   task_yaml["mode"] = o.mode;
+  task_yaml["reward"] = o.reward;
   task_yaml["perception"] = std::filesystem::absolute(perception_path).lexically_normal().string();
   if (capture) task_yaml["capture"] = YAML::Clone(capture->yaml());
   const ConfigNode task_node(task_yaml, std::make_shared<const std::string>("<acquisition evaluate>"),
@@ -198,6 +200,10 @@ void add_acquisition_commands(CLI::App& app) {
   cmd->add_option("--mode", o->mode,
                   "continuous (trials follow on) or reset (placed anew each trial)")
       ->check(CLI::IsMember({"continuous", "reset"}));
+  cmd->add_option("--reward", o->reward,
+                  "sensor (a trial scores when the tilt sensor reports a capture, the paper's) or "
+                  "under_chin (only a capture with the ball under the chin: docs/acquisition.md)")
+      ->check(CLI::IsMember({"sensor", "under_chin"}));
   cmd->add_option("--trace", o->trace, "Write a JSONL trace, one line per camera frame");
   cmd->add_option("--trace-bodies", o->trace_bodies,
                   "With --trace: every body's pose and the model's geometry, for the 3D replay "

@@ -110,6 +110,42 @@ TEST_F(RecommendationScoresScript, ScoresTheRecommendationMadeWithinEachBudgetOn
             rate - ref);
 }
 
+TEST_F(RecommendationScoresScript, ScoresOnTheComparisonsCaptureSettingsAndReward) {
+  // A comparison whose task has its own capture rule (a tilt threshold no stall reaches) and the
+  // under-chin reward: each score is the program's for that policy with the same --capture and
+  // --reward, not the default task's (which captures one of these three trials).
+  const std::string task =
+      "{name: ball_acquisition, gait: gait-initial.yaml, mode: continuous, "
+      "perception: perception.yaml, reward: under_chin, capture: {captured_above_tilt_deg: -20}}";
+  add_run("policy_gradient", 200, 210, 220, 230, task);
+  add_run("bayes_opt", 200, 500, 600, 700, task);
+  const ScriptRun r = run_script((dir_ / "cmp").string() +
+                                 " --learners bayes_opt --at 8 --trials 3 --robots 1 --out " +
+                                 (dir_ / "out").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto scores = nlohmann::json::parse(read(dir_ / "out" / "scores.json"));
+  EXPECT_EQ(scores["reward"], "under_chin");
+  const auto policy_file = write("p.yaml", "policy: " + policy(600).dump() + "\n");
+  const auto capture_file = write("c.yaml", "captured_above_tilt_deg: -20\n");
+  const auto rate = [&](std::vector<std::string> extra, const char* log) {
+    std::vector<std::string> a = {
+        "acquisition", "evaluate",
+        "--policy",    policy_file.string(),
+        "--gait",      std::string(LAYLEARN_SOURCE_DIR) + "/configs/gait-initial.yaml",
+        "--trials",    "3",
+        "--seed",      "5001",
+        "--json"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    const auto run = testing::run_program(a, (dir_ / log).string());
+    EXPECT_EQ(run.status, 0) << run.err;
+    return nlohmann::json::parse(run.out)["success_rate"].get<double>();
+  };
+  const double as_the_task =
+      rate({"--capture", capture_file.string(), "--reward", "under_chin"}, "task");
+  EXPECT_GT(rate({}, "default"), as_the_task) << "the test needs a difference to see";
+  EXPECT_EQ(scores["learners"]["bayes_opt"]["8"]["per_seed"][0].get<double>(), as_the_task);
+}
+
 TEST_F(RecommendationScoresScript, AnInterruptedRunKeepsTheEvaluationsItFinished) {
   add_run("policy_gradient", 200, 210, 220, 230);
   add_run("bayes_opt", 200, 500, 600, 700);
