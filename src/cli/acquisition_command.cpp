@@ -1,7 +1,7 @@
 // laylearn acquisition evaluate [--policy FILE] --gait FILE --trials N [--seed K] [--robots R]
-//                               [--mode continuous|reset] [--trace FILE [--trace-bodies
-//                               camera|servo]] [--trials-out FILE]
-//                               [--perception FILE] [--capture FILE] [--reward sensor|under_chin]
+//                               [--mode continuous|reset] [--reward sensor|under_chin]
+//                               [--trace FILE [--trace-bodies camera|servo]]
+//                               [--trials-out FILE] [--perception FILE] [--capture FILE]
 //                               [--json] [--backend threads|command|mpi ...]
 #include <nlohmann/json.hpp>
 

@@ -12,7 +12,7 @@ bool under_chin(const TrialOutcome& t) {
   if (const auto flag = t.detail.find("captured_under_chin"); flag != t.detail.end())
     return flag->is_boolean() && flag->get<bool>();
   const auto it = t.detail.find("sensed_true_distance_mm");
-  return it != t.detail.end() && it->is_number() && it->get<double>() <= kUnderChinMaxDistanceMm;
+  return it != t.detail.end() && it->is_number() && ball_under_chin(it->get<double>());
 }
 
 }  // namespace

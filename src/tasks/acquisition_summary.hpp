@@ -18,6 +18,9 @@ namespace laylearn {
 // about 74 mm out, and the measured captures fall in two groups, 47-76 mm (the chin trap) and
 // 117-144 mm (a head resting on the ball's top; docs/results/acquisition.md). A choice in the gap.
 inline constexpr double kUnderChinMaxDistanceMm = 100;
+inline bool ball_under_chin(double sensed_true_distance_mm) {
+  return sensed_true_distance_mm <= kUnderChinMaxDistanceMm;
+}
 
 struct AcquisitionSummary {
   long trials = 0, successes = 0;

@@ -1,7 +1,5 @@
 #include "tasks/acquisition_worker.hpp"
 
-#include "tasks/acquisition_summary.hpp"
-
 #include <cmath>
 #include <optional>
 #include <string>
@@ -158,8 +156,10 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
 
     TrialOutcome o;
     const auto& sensed = behaviour.sensed_truth();
-    const bool under_chin = behaviour.captured() && sensed.has_value() &&
-                            r1(sensed->distance_mm) <= kUnderChinMaxDistanceMm;
+    // On the distance as recorded (rounded), so that a record's flag and its
+    // sensed_true_distance_mm agree.
+    const bool under_chin =
+        behaviour.captured() && sensed.has_value() && ball_under_chin(r1(sensed->distance_mm));
     const bool success = s.reward == AcquisitionReward::sensor ? behaviour.captured() : under_chin;
     o.value = success ? 1.0 : 0.0;
     o.robot_seconds = t - t0;

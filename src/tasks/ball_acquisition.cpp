@@ -3,8 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <initializer_list>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "core/format.hpp"
 #include "core/errors.hpp"
@@ -47,6 +49,26 @@ std::unique_ptr<Worker> BallAcquisition::make_worker() const {
   return std::make_unique<AcquisitionWorker>(*this);
 }
 
+namespace {
+
+// The setting `key` as one of the named choices ("a or b" expected otherwise); `fallback` when
+// the key is absent.
+template <class E>
+E read_choice(const ConfigNode& node, const char* key, E fallback,
+              std::initializer_list<std::pair<const char*, E>> choices) {
+  const auto n = node.get(key);
+  if (!n) return fallback;
+  const std::string v = n->as_string();
+  std::vector<std::string> names;
+  for (const auto& [name, value] : choices) {
+    if (v == name) return value;
+    names.emplace_back(name);
+  }
+  n->fail(join(names, " or "));
+}
+
+}  // namespace
+
 BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
                                                        const std::filesystem::path& config_dir) {
   node.check_keys(
@@ -54,26 +76,12 @@ BallAcquisitionSettings read_ball_acquisition_settings(const ConfigNode& node,
   BallAcquisitionSettings s;
   // A gait file or the gait inline (the path-free form for robots on other machines).
   s.gait = gait_from_config(read_policy_setting(node.at("gait"), config_dir).policy);
-  if (auto m = node.get("mode")) {
-    const std::string v = m->as_string();
-    if (v == "continuous") {
-      s.mode = AcquisitionMode::continuous;
-    } else if (v == "reset") {
-      s.mode = AcquisitionMode::reset;
-    } else {
-      m->fail("continuous or reset");
-    }
-  }
-  if (auto r = node.get("reward")) {
-    const std::string v = r->as_string();
-    if (v == "sensor") {
-      s.reward = AcquisitionReward::sensor;
-    } else if (v == "under_chin") {
-      s.reward = AcquisitionReward::under_chin;
-    } else {
-      r->fail("sensor or under_chin");
-    }
-  }
+  s.mode =
+      read_choice(node, "mode", s.mode,
+                  {{"continuous", AcquisitionMode::continuous}, {"reset", AcquisitionMode::reset}});
+  s.reward = read_choice(
+      node, "reward", s.reward,
+      {{"sensor", AcquisitionReward::sensor}, {"under_chin", AcquisitionReward::under_chin}});
   s.time_limit_s = node.get_double("time_limit_s", s.time_limit_s);
   if (!(s.time_limit_s > 0 && s.time_limit_s <= 3600))
     node.at("time_limit_s").fail("a time in (0, 3600] s");
