@@ -60,9 +60,8 @@ Capture standing_capture(double x, double y, double heading, double ahead_mm, do
   const Vec3mm start = ball_in_body(robot);
   CaptureMotion m(gait(), settings);
   m.start(robot);
-  BallTouch touch;
   while (!m.step(robot)) robot.step_frame();
-  touch = robot.ball_touch();
+  const BallTouch touch = robot.ball_touch();
   return {m.captured(), m.sensed_tilt_deg(), start, ball_in_body(robot), touch};
 }
 
