@@ -1,8 +1,8 @@
 // The capture motion of ball acquisition and its sensing (Fidelman & Stone, Fig. 4 lines 10-11):
-// lower the front of the body and bring the chin down over the ball, commanding the head all the
-// way to chin-on-chest; after a settle time, read the head-tilt joint's position sensor. A ball
-// under the chin stops the soft, force-limited tilt servo short of its target (it stalls near
-// -53 to -67 deg); with nothing there it reaches the commanded -75 deg (docs/acquisition.md).
+// stop walking and bring the chin down over the ball, commanding the head all the way to
+// chin-on-chest; after a settle time, read the head-tilt joint's position sensor. A ball under
+// the chin stops the soft, force-limited tilt servo short of its target; with nothing there it
+// reaches the commanded -75 deg (docs/acquisition.md).
 #pragma once
 
 #include "robot/gait_params.hpp"
@@ -16,16 +16,17 @@ class Robot;
 // Every number here is a task setting (task.capture in an acquisition config) with its reason in
 // docs/acquisition.md, "The motions".
 struct CaptureSettings {
-  // The crouch: the legs take the gait's own foot positions with the foot-ball centres this far
-  // below J1, the front lowered so that the chin at its lowest reaches below the top of a ball
-  // held against the chest (docs/robot-model.md, "The chin trap"). Without it the legs stop in
-  // the gait's stance.
-  bool crouch = true;
+  // The crouch (off by default): the legs take the gait's own foot positions with the foot-ball
+  // centres this far below J1, the front lowered so that the chin reaches lower. Without it (the
+  // paper's motion: only the head is lowered) the legs stop in the gait's stance, and the chin at
+  // its lowest reaches the top of a ball held against the chest for a front below about 119 mm
+  // (docs/acquisition.md, "The motions"; why the crouch is off: docs/results/acquisition.md).
+  bool crouch = false;
   double front_foot_drop_mm = 90;
   double hind_foot_drop_mm = 105;
   // The walk carries on this long while the head starts down (the robot does not stop dead:
   // the chin comes down over a ball it is still walking onto), then the legs move from where
-  // they are to the crouch over lower_s.
+  // they are to the gait's stance (or the crouch) over lower_s.
   double walk_on_s = 0.2;
   double lower_s = 0.2;
   // The head is commanded down this long after the motion starts (until then it holds the
@@ -36,9 +37,11 @@ struct CaptureSettings {
   // top of a ball held against the chest slope, so its push drives the ball into the chest.
   double nod_command_deg = 0;
   // Sensing: after settle_s from the start of the motion the tilt has either reached the command
-  // (no ball) or stalled on the ball. The tilt above this threshold means a ball is under the chin.
+  // (no ball) or stalled on the ball. The tilt above this threshold (2 deg short of the command,
+  // outside the no-ball scatter) means the motor stopped before getting to the requested
+  // position, the paper's rule.
   double settle_s = 0.8;  // from the start of the motion: walk_on_s + lower_s + 0.4 s
-  double captured_above_tilt_deg = -70;
+  double captured_above_tilt_deg = -73;
 };
 
 // The crouch of the capture: the gait's own foot positions (its locus centres) with the feet at

@@ -74,7 +74,7 @@ TEST(CaptureMotion, ABallInFrontOfTheChestIsTrappedAndSensed) {
       for (double left : {0.0, 20.0}) {
         const Capture c = standing_capture(x, y, h, ahead, left);
         EXPECT_TRUE(c.captured) << "ahead " << ahead << " left " << left << " tilt " << c.tilt_deg;
-        EXPECT_GT(c.tilt_deg, -70.0);
+        EXPECT_GT(c.tilt_deg, CaptureSettings{}.captured_above_tilt_deg);
         // Held where it was, not pushed off: within 40 mm of its start.
         EXPECT_LT(std::hypot(c.ball_end.x - c.ball_start.x, c.ball_end.y - c.ball_start.y), 40.0);
         // Under the chin.
@@ -150,26 +150,35 @@ TEST(CaptureMotion, TheHeadWaitsForItsDelayThenGoesDown) {
 }
 
 TEST(CaptureMotion, AHeadSetDownOnTheTopOfABallFurtherOutStallsTheTiltToo) {
-  // The crawl's capture (docs/results/acquisition.md): a ball 125 mm ahead of the neck base, a
-  // head's reach out and clear of the chest, with the head at the tracker's -40 deg. The head
-  // is down before the crouch ends, the crouch sets it on the ball's top and pushes the tilt
-  // back above the threshold: the paper's rule senses a capture though the ball is not under
-  // the chin. With the head lowered only after the crouch it is sensed as well.
+  // The crawl's capture under the crouch (docs/results/acquisition.md): a ball 125 mm ahead of
+  // the neck base, a head's reach out and clear of the chest, with the head at the tracker's -40
+  // deg. With the crouch the head is down before the crouch ends, the crouch sets it on the
+  // ball's top and pushes the tilt back above the threshold: the paper's rule senses a capture
+  // though the ball is not under the chin. With the head lowered only after the crouch it is
+  // sensed as well.
   for (const double delay : {0.0, 0.4}) {
     CaptureSettings s;
+    s.crouch = true;
     s.head_delay_s = delay;
     const Capture c = standing_capture(0, 0, 0, 125, 0, -40, s);
     EXPECT_TRUE(c.captured) << "delay " << delay << " tilt " << c.tilt_deg;
+    EXPECT_GT(c.tilt_deg, -70.0) << "delay " << delay;
     EXPECT_GT(c.ball_end.x, 170.0) << "delay " << delay << ": not drawn in to the chest";
     // Out in front of the chest, not against it.
     EXPECT_FALSE(c.touch.torso) << "delay " << delay;
     EXPECT_TRUE(c.touch.head || c.touch.chin) << "delay " << delay;
   }
-  // Without the crouch the head meets no ball there.
-  CaptureSettings flat;
-  flat.crouch = false;
-  const Capture c = standing_capture(0, 0, 0, 125, 0, -40, flat);
-  EXPECT_FALSE(c.captured) << "tilt " << c.tilt_deg;
+  // Without the crouch (the default) the head comes down in its arc onto the back of the same
+  // ball from this 110 mm front and stops 4-5 deg short of its command: a stall the paper's rule
+  // reads as a capture too, with the ball still out in front, pressed less than under the
+  // crouch. The tilt sensor cannot tell it from a chin trap (the records' captured_under_chin
+  // can).
+  const Capture c = standing_capture(0, 0, 0, 125, 0, -40);
+  EXPECT_TRUE(c.captured) << "tilt " << c.tilt_deg;
+  EXPECT_LT(c.tilt_deg, -69.0);
+  EXPECT_GT(c.ball_end.x, 170.0);
+  EXPECT_FALSE(c.touch.torso);
+  EXPECT_TRUE(c.touch.head || c.touch.chin);
 }
 
 TEST(WalkIntoBall, WithoutLoweringTheHeadTheRobotPushesTheBallAway) {
