@@ -1,1 +1,2 @@
 crouch: false
+captured_above_tilt_deg: -70

@@ -1,1 +1,2 @@
+crouch: true
 captured_above_tilt_deg: -72

@@ -1,0 +1,1 @@
+crouch: true

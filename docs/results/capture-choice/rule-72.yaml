@@ -1,0 +1,1 @@
+captured_above_tilt_deg: -72

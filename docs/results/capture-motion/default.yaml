@@ -1,0 +1,2 @@
+crouch: true
+captured_above_tilt_deg: -70
