@@ -19,7 +19,7 @@ struct CaptureSettings {
   // The crouch (off by default): the legs take the gait's own foot positions with the foot-ball
   // centres this far below J1, the front lowered so that the chin reaches lower. Without it (the
   // paper's motion: only the head is lowered) the legs stop in the gait's stance, and the chin at
-  // its lowest reaches the top of a ball held against the chest for a front below about 119 mm
+  // its lowest reaches the top of a ball in front of the chest for a front up to about 125 mm
   // (docs/acquisition.md, "The motions"; why the crouch is off: docs/results/acquisition.md).
   bool crouch = false;
   double front_foot_drop_mm = 90;

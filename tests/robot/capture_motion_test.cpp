@@ -51,14 +51,15 @@ struct Capture {
 };
 
 Capture standing_capture(double x, double y, double heading, double ahead_mm, double left_mm,
-                         double start_tilt_deg = 0, CaptureSettings settings = {}) {
+                         double start_tilt_deg = 0, CaptureSettings settings = {},
+                         const GaitParams& g = gait()) {
   Robot robot(field());
-  JointAngles stance = WalkEngine(gait()).stance(default_stance());
+  JointAngles stance = WalkEngine(g).stance(default_stance());
   stance[JointId::neck_tilt] = start_tilt_deg;
   const auto [bx, by] = ahead_of(x, y, heading, ahead_mm, left_mm);
   robot.reset(x, y, heading, stance, bx, by);
   const Vec3mm start = ball_in_body(robot);
-  CaptureMotion m(gait(), settings);
+  CaptureMotion m(g, settings);
   m.start(robot);
   while (!m.step(robot)) robot.step_frame();
   const BallTouch touch = robot.ball_touch();
@@ -80,6 +81,31 @@ TEST(CaptureMotion, ABallInFrontOfTheChestIsTrappedAndSensed) {
         // Under the chin.
         EXPECT_TRUE(c.touch.chin) << "ahead " << ahead << " left " << left;
         EXPECT_FALSE(c.touch.leg);
+      }
+    }
+  }
+}
+
+TEST(CaptureMotion, TheHeadAloneCannotReachABallInFrontOfTheChestFromAHighFront) {
+  // The capture lowers only the head and the legs stop in the gait's stance, so whether the chin
+  // reaches the ball is the gait's posture (docs/acquisition.md, "The motions"). Standing on the
+  // hand-tuned gait's stance (rear J1 120 mm up) with the ball 75 and 90 mm ahead of the neck
+  // base: from a front of 110 and 120 mm the chin traps it; at the space's 130 mm bound it at
+  // most grazes it and the tilt goes within 1 deg of its command (measured: the last front that
+  // still traps it is 125-127 mm).
+  for (double front_cm : {11.0, 12.0, 13.0}) {
+    GaitParams g = gait();
+    g.front_body_height = front_cm;
+    for (double ahead : {75.0, 90.0}) {
+      const Capture c = standing_capture(0, 0, 0, ahead, 0, 0, {}, g);
+      if (front_cm < 12.5) {
+        EXPECT_TRUE(c.captured) << "front " << front_cm << " ahead " << ahead << " tilt "
+                                << c.tilt_deg;
+        EXPECT_TRUE(c.touch.chin) << "front " << front_cm << " ahead " << ahead;
+      } else {
+        EXPECT_FALSE(c.captured) << "front " << front_cm << " ahead " << ahead << " tilt "
+                                 << c.tilt_deg;
+        EXPECT_LT(c.tilt_deg, -74.0) << "front " << front_cm << " ahead " << ahead;
       }
     }
   }
