@@ -268,8 +268,8 @@ class Ers7JointsEnv(Env):
     reward       the metres walked along the torso's heading in the step (forward speed times the
                  step's time), plus 1 when the ball is captured
     captured     the ball held under the chin as the capture sensor reads it
-                 (robot/capture_motion.hpp): the neck-tilt target at or below -70 deg while the
-                 joint stalls above -70 deg, the ball's centre 40 to 160 mm in front of the torso
+                 (robot/capture_motion.hpp): the neck-tilt target at or below -73 deg while the
+                 joint stalls above -73 deg, the ball's centre 40 to 160 mm in front of the torso
                  origin and within 60 mm of its midline; the episode then terminates
     terminated   captured, or the robot fell (no reward for that step beyond what it walked)
     truncated    after ``max_frames`` frames (default 1250: 10 s)

@@ -32,7 +32,7 @@ struct StepResult {
 };
 
 // The capture sensor's reading (robot/capture_motion.hpp): the neck-tilt target at or below the
-// capture's threshold (-70 deg) while the joint stalls above it, the ball's centre 40 to 160 mm in front of the torso
+// capture's threshold (captured_above_tilt_deg, -73 deg) while the joint stalls above it, the ball's centre 40 to 160 mm in front of the torso
 // origin and within 60 mm of its midline.
 bool captured(const Robot& r) {
   const std::size_t tilt = index(JointId::neck_tilt);
