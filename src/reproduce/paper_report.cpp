@@ -32,6 +32,9 @@ constexpr int kPaperIterationsA = 8;
 // A success rate over one or more evaluations (their trials pooled).
 struct Rate {
   long successes = 0, trials = 0;
+  // Captures whose ball lay under the chin (ground truth, docs/acquisition.md); absent from
+  // evaluations written before the count existed.
+  std::optional<long> under_chin = 0;
   double robot_seconds = 0;
   double value() const { return static_cast<double>(successes) / static_cast<double>(trials); }
   Interval ci() const { return wilson95(successes, trials); }
@@ -48,6 +51,11 @@ class Numbers {
       const ojson& l = line(role);
       r.successes += l["successes"].get<long>();
       r.trials += l["trials"].get<long>();
+      if (r.under_chin && l.contains("captures_under_chin")) {
+        *r.under_chin += l["captures_under_chin"].get<long>();
+      } else {
+        r.under_chin.reset();
+      }
       r.robot_seconds += l["robot_seconds"].get<double>();
     }
     return r;
@@ -117,6 +125,23 @@ Speed speed(const ojson& l) {
   return s;
 }
 
+// What each layer was given to learn with, as its config says: "gait_A 15 iterations of 3 trials
+// a policy, acquisition_A 6 iterations of 12 trials a policy".
+std::string budgets(const ReproducePlan& plan) {
+  std::vector<std::string> parts;
+  for (const Layer& l : plan.experiment.layers) {
+    const LearnBudget& b = l.config.budget;
+    std::string text = l.name;
+    if (b.iterations) text += " " + std::to_string(*b.iterations) + " iterations";
+    if (b.trials)
+      text += std::string(b.iterations ? " or " : " ") + std::to_string(*b.trials) + " trials";
+    text += " of " + std::to_string(l.config.trials_per_policy) + " trial" +
+            (l.config.trials_per_policy == 1 ? "" : "s") + " a policy";
+    parts.push_back(text);
+  }
+  return join(parts, ", ");
+}
+
 // The first lines of report.md: what was learned, and how the learned gait and acquisition policy
 // compare with the ones they started from on trials learning never saw.
 std::string lead(const ReproducePlan& plan, const Numbers& n, const Speed& initial_speed) {
@@ -137,8 +162,8 @@ std::string lead(const ReproducePlan& plan, const Numbers& n, const Speed& initi
   md << "**In short.** Plan " << plan.file.filename().string() << " (stack "
      << plan.stack.filename().string() << ", run seed " << plan.experiment.seed << "): gait"
      << (plan.gaits.size() == 1 ? " " : "s ") << join(plan.gaits, ", ")
-     << " learned from the hand-tuned gait, then ball acquisition learned walking on each. On "
-        "fresh trials:\n\n";
+     << " learned from the hand-tuned gait, then ball acquisition learned walking on each ("
+     << budgets(plan) << "). On fresh trials:\n\n";
   md << "- Gait speed (" << s.speed_traversals << " traversals each, 95% t-interval): initial "
      << speed_text(initial_speed);
   for (const std::string& g : plan.gaits) {
@@ -151,11 +176,16 @@ std::string lead(const ReproducePlan& plan, const Numbers& n, const Speed& initi
   for (const std::string& g : plan.gaits) {
     const Rate init = n.rate(initial_roles(g, s.repeats));
     const Rate best = n.rate(best_roles(g, s.repeats));
-    md << "- Ball acquisition on gait " << g << " (Wilson 95%): initial policy "
-       << rate_text(init) << " -> learned " << rate_text(best) << " ("
+    md << "- Ball acquisition on gait " << g << " (Wilson 95%): initial policy " << rate_text(init)
+       << " -> learned " << rate_text(best) << " ("
        << apart(std::optional<Interval>(init.ci()), std::optional<Interval>(best.ci()))
-       << "). Paper: " << pct(kPaperInitialSuccess.at(g)) << " -> "
-       << pct(kPaperBest.at(g).success) << ".\n";
+       << "). Paper: " << pct(kPaperInitialSuccess.at(g)) << " -> " << pct(kPaperBest.at(g).success)
+       << ".";
+    if (init.under_chin && best.under_chin) {
+      md << " Captures with the ball under the chin: " << *init.under_chin << " of "
+         << init.successes << " and " << *best.under_chin << " of " << best.successes << ".";
+    }
+    md << "\n";
   }
   md << "- What each layer's learning spent (trials, robot time) is in its section below; the "
         "evaluations are in evaluations.jsonl.\n";

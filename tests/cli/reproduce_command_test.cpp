@@ -170,6 +170,10 @@ TEST_F(ReproduceCommand, APlanOfGaitAAloneLearnsTwoLayersAndSaysTableIVWasNotMea
   EXPECT_NE(md.find(line), std::string::npos) << line << "\n" << md.substr(0, 1500);
   EXPECT_NE(md.find("learned " + percent(a["best_success"].get<double>())), std::string::npos);
   EXPECT_NE(md.find("Paper: 26.0% -> 77.0%"), std::string::npos);
+  // What each layer was given to learn with, and how many of the captures were chin traps.
+  EXPECT_NE(md.find("learned walking on each (gait_A "), std::string::npos) << md.substr(0, 800);
+  EXPECT_NE(md.find(" a policy"), std::string::npos);
+  EXPECT_NE(md.find("Captures with the ball under the chin: "), std::string::npos);
 }
 
 TEST_F(ReproduceCommand, RefusesBadPlansWithStatusTwoNamingTheKey) {
