@@ -1,7 +1,7 @@
 # Ball acquisition on the reproduction's gait A, learning the gait's two body heights together
 # with the five acquisition parameters (overlapping layered learning: `reopen:`,
 # docs/layered-learning.md). Everything else is the reproduction's acquisition_A layer
-# (docs/results/reproduction/layers/acquisition_A/config.yaml): the same task, learner, budget
+# (docs/results/reproduction-2026-12-18/layers/acquisition_A/config.yaml): the same task, learner, budget
 # and seed. The re-opened heights start from gait A's learned values and keep the gait space's
 # increment (0.35 cm) and bounds (8-13 cm), configs/gait-space.yaml.
 #   laylearn learn docs/results/reopen/acquisition-A-reopen.yaml --out runs/reopen-A

@@ -6,7 +6,7 @@
 set -euo pipefail
 L=${1:-build/release/src/cli/laylearn}
 d=docs/results/reopen
-r=docs/results/reproduction/layers
+r=docs/results/reproduction-2026-12-18/layers  # the run it was measured against (its gait_A is the present run's too)
 eval() {  # NAME GAIT [POLICY]
   local name=$1 gait=$2 policy=${3:-}
   $L acquisition evaluate --gait "$gait" ${policy:+--policy "$policy"} --trials 500 --seed 1901 \

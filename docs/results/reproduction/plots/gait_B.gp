@@ -1,5 +1,5 @@
 set terminal svg size 720,440 noenhanced font 'sans,12' background rgb 'white'
-set output '/work/repro/out/plots/gait_B.svg'
+set output '/work/measure/repro-full-e372828/plots/gait_B.svg'
 set title 'layer gait_B: gait_traversal learned by policy_gradient'
 set xlabel 'iteration'
 set ylabel 'mm/s'

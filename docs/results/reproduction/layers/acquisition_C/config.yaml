@@ -8,7 +8,7 @@ task:
   time_limit_s: 60
   near_wall_mm: 200
   perception: perception.yaml
-  gait: /work/repro/out/layers/gait_C/result.yaml
+  gait: /work/measure/repro-full-e372828/layers/gait_C/result.yaml
 space:
   - {name: slowdown_dist, unit: mm, initial: 200, increment: 10, lower: 0, upper: 1000}
   - {name: slowdown_factor, unit: "", initial: 0.8, increment: 0.05, lower: 0, upper: 1}

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.5009171472590532
+  front_locus_x: 1.648270245425327
+  front_locus_y: 1.6838934965282166
+  rear_locus_height: 1.506790760968547
+  rear_locus_x: 0.5818446585633252
+  rear_locus_y: -1.641512027088647
+  locus_length: 6.9842748368355965
+  skew_multiplier: 0.49491305280052234
+  front_body_height: 12.292408822466635
+  rear_body_height: 10.68101765395585
+  locus_time: 0.40610099686073586
+  ground_fraction: 0.3727679812145509
+task: "gait_traversal"
+layer: "gait_A"
+learner: "policy_gradient"
+score: 333.33164814024934
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 12019.668000000414
+seed: 1

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 1.864051183904019
+  front_locus_x: 1.7492201545856425
+  front_locus_y: 2.365935928110707
+  rear_locus_height: 1.592223562818389
+  rear_locus_x: 0.4927058884108608
+  rear_locus_y: -1.5508429941566417
+  locus_length: 7.3983920285875175
+  skew_multiplier: 0.4576504534531544
+  front_body_height: 12.665928484808955
+  rear_body_height: 10.498269826491583
+  locus_time: 0.37197018816997773
+  ground_fraction: 0.4447573881615497
+task: "gait_traversal"
+layer: "gait_B"
+learner: "policy_gradient"
+score: 462.1621398693814
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11491.700000000428
+seed: 1

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.6143994063203007
+  front_locus_x: 0.1352430693760725
+  front_locus_y: 1.5187300860434803
+  rear_locus_height: 2.7038221339308697
+  rear_locus_x: 1.1546213563767727
+  rear_locus_y: -2.6637903560729663
+  locus_length: 7.687929549222055
+  skew_multiplier: 0.28559695336759017
+  front_body_height: 12.46764718133043
+  rear_body_height: 10.890074251148285
+  locus_time: 0.3503663512042379
+  ground_fraction: 0.44548773152161036
+task: "gait_traversal"
+layer: "gait_C"
+learner: "policy_gradient"
+score: 428.19399470398497
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11803.900000000292
+seed: 1
