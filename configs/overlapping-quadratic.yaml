@@ -4,8 +4,10 @@
 # optimum is the bottom layer's policy moved by (1, 0), and which also prefers the bottom layer's
 # parameters at (0, 0): each trial loses a^2 + b^2. `top` is sequential (the bottom layer frozen)
 # and can do no better than about -13. `top_reopened` re-opens a and b, so it can reach 0, at
-# (x, y, a, b) = (1, 0, 0, 0). Both learn with the same learner, iterations and trials. About a
-# second on 2 cores.
+# (x, y, a, b) = (1, 0, 0, 0). Both learn with the same learner, iterations and trials.
+# `bottom_refined` is previous learned layer refinement: a and b re-optimised in top's task with
+# top's (x, y) held, which can reach -((x - 1)^2 + y^2) / 2 and no more; `top_on_refined` learns
+# the upper task again on the refined bottom. About two seconds on 2 cores.
 #   laylearn run configs/overlapping-quadratic.yaml --out runs/overlapping-quadratic
 seed: 1
 robots: 2
@@ -34,6 +36,23 @@ layers:
     uses: [bottom]
     reopen:
       - {layer: bottom, parameters: [a, b]}
+    task: {name: shifted_quadratic, offset: {x: 1}, shift: {x: a, y: b}, prefer: {a: 0, b: 0},
+           noise_sd: 1}
+    space:
+      - {name: x, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 30}
+    final_trials: 30
+  - name: bottom_refined
+    refine: {layer: bottom, in: top, parameters: [a, b]}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 15}
+    final_trials: 30
+  - name: top_on_refined
+    uses: [{layer: bottom_refined, as: lower}]
     task: {name: shifted_quadratic, offset: {x: 1}, shift: {x: a, y: b}, prefer: {a: 0, b: 0},
            noise_sd: 1}
     space:

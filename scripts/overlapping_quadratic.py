@@ -7,16 +7,18 @@
 The upper task's noise-free value at (x, y) on the lower policy (a, b) is
 -((x - (1 + a))^2 + (y - b)^2 + a^2 + b^2); its optimum is 0 at (1, 0, 0, 0). The sequential
 layer `top` is evaluated with the bottom layer's frozen (a, b), `top_reopened` with the (a, b) it
-learned (its lower.a, lower.b). Prints a Markdown table, one row per run.
+learned (its lower.a, lower.b), `bottom_refined` at top's (x, y) with the (a, b) it refined (whose
+best is -((x - 1)^2 + y^2) / 2, printed as its ceiling), `top_on_refined` with the refined
+(a, b). Prints a Markdown table, one row per run, and the trials each form's layers used.
 """
 import sys
 
 import yaml
 
 
-def policy(path):
+def load(path):
     with open(path) as f:
-        return yaml.safe_load(f)["policy"]
+        return yaml.safe_load(f)
 
 
 def value(x, y, a, b):
@@ -24,16 +26,29 @@ def value(x, y, a, b):
 
 
 def main(dirs):
-    print("| run | bottom (a, b) | sequential `top` | overlapping `top_reopened` (its a, b) |")
-    print("|---|---|---|---|")
+    print("| run | bottom (a, b) | sequential `top` | re-opened `top_reopened` (its a, b) "
+          "| refined `bottom_refined` (a, b; ceiling) | `top_on_refined` |")
+    print("|---|---|---|---|---|---|")
+    trials = {}
     for d in dirs:
-        bottom = policy(f"{d}/layers/bottom/result.yaml")
-        top = policy(f"{d}/layers/top/result.yaml")
-        reopened = policy(f"{d}/layers/top_reopened/result.yaml")
+        r = {n: load(f"{d}/layers/{n}/result.yaml")
+             for n in ("bottom", "top", "top_reopened", "bottom_refined", "top_on_refined")}
+        for n, res in r.items():
+            trials[n] = res["trials"]
+        bottom, top, reopened = r["bottom"]["policy"], r["top"]["policy"], r["top_reopened"]["policy"]
+        refined = load(f"{d}/layers/bottom_refined/parts/bottom.yaml")["policy"]
+        again = r["top_on_refined"]["policy"]
         seq = value(top["x"], top["y"], bottom["a"], bottom["b"])
         ovl = value(reopened["x"], reopened["y"], reopened["lower.a"], reopened["lower.b"])
+        ref = value(top["x"], top["y"], refined["a"], refined["b"])
+        ceiling = -((top["x"] - 1) ** 2 + top["y"] ** 2) / 2
+        rel = value(again["x"], again["y"], refined["a"], refined["b"])
         print(f"| {d} | ({bottom['a']:.2f}, {bottom['b']:.2f}) | {seq:.3f} | {ovl:.3f} "
-              f"({reopened['lower.a']:.2f}, {reopened['lower.b']:.2f}) |")
+              f"({reopened['lower.a']:.2f}, {reopened['lower.b']:.2f}) | {ref:.3f} "
+              f"({refined['a']:.2f}, {refined['b']:.2f}; {ceiling:.3f}) | {rel:.3f} |")
+    print()
+    print("trials per layer (final evaluations included): " +
+          ", ".join(f"{n} {t}" for n, t in trials.items()))
 
 
 if __name__ == "__main__":

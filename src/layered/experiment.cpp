@@ -22,9 +22,14 @@ namespace laylearn {
 namespace fs = std::filesystem;
 namespace {
 
-const std::vector<std::string> kLayerKeys = {
-    "name",   "uses",        "reopen", "task", "space", "space_file", "learner",
-    "trials_per_policy", "budget", "final_trials"};
+const std::vector<std::string> kLayerKeys = {"name",       "uses",        "reopen",
+                                             "refine",     "task",        "space",
+                                             "space_file", "learner",     "trials_per_policy",
+                                             "budget",     "final_trials"};
+
+// A refine layer's task and space come from the layers it names: it gives only how to learn.
+const std::vector<std::string> kRefineLayerKeys = {
+    "name", "refine", "learner", "trials_per_policy", "budget", "final_trials"};
 
 std::string setting_names(const std::vector<TaskInput>& inputs) {
   std::vector<std::string> names;
@@ -70,9 +75,10 @@ LayerUse read_use(const ConfigNode& item, const std::string& task,
 
 // One entry of `reopen:`: {layer: NAME, parameters: [NAME or {name, increment, lower, upper}]}.
 // `taken` holds every lower parameter re-opened so far ("gait.front_body_height" -> the layer
-// re-opening it): a lower parameter is re-opened by one layer at most.
+// re-opening it): a lower parameter is re-opened by one layer at most. A refine layer's
+// parameters are read by the same rules, with `refining` for its own `taken` and words.
 LayerReopen read_reopen(const ConfigNode& item, const Layer& layer, const Layer& lower,
-                        std::map<std::string, std::string>& taken) {
+                        std::map<std::string, std::string>& taken, bool refining = false) {
   LayerReopen r;
   r.layer = lower.name;
   for (const LayerUse& u : layer.uses) {
@@ -109,10 +115,11 @@ LayerReopen read_reopen(const ConfigNode& item, const Layer& layer, const Layer&
     }
     const std::string key = lower.name + "." + name;
     if (const auto it = taken.find(key); it != taken.end()) {
-      name_node->fail("a parameter no layer re-opens yet",
-                      quote_input(name) + ", re-opened " +
-                          (it->second == layer.name ? "twice by this layer"
-                                                    : "by layer '" + it->second + "' too"));
+      name_node->fail(
+          refining ? "a parameter no layer refines yet" : "a parameter no layer re-opens yet",
+          quote_input(name) + (refining ? ", refined " : ", re-opened ") +
+              (it->second == layer.name ? "twice by this layer"
+                                        : "by layer '" + it->second + "' too"));
     }
     taken[key] = layer.name;
     const std::string joint = reopened_dimension(r.setting, name);
@@ -124,6 +131,54 @@ LayerReopen read_reopen(const ConfigNode& item, const Layer& layer, const Layer&
     r.parameters.push_back(d);
   }
   return r;
+}
+
+// `refine: {layer: LOWER, in: UPPER, parameters: [...]}` of layer i: the layer uses LOWER (through
+// the setting UPPER takes it by) and UPPER (to hold its policy), learns in a copy of UPPER's task,
+// and re-opens the named parameters of LOWER (read_reopen: the same rules and the same `taken`).
+void read_refine(const ConfigNode& item, std::size_t i, std::vector<Layer>& layers,
+                 const std::vector<ConfigNode>& nodes,
+                 const std::map<std::string, std::size_t>& index,
+                 std::map<std::string, std::string>& taken) {
+  item.expect_map();
+  item.check_keys({"layer", "in", "parameters"});
+  Layer& layer = layers[i];
+  const auto find = [&](const ConfigNode& name, const std::string& what) -> std::size_t {
+    const std::string n = name.as_string();
+    const auto it = index.find(n);
+    if (it == index.end()) {
+      std::vector<std::string> names;
+      for (const Layer& l : layers) names.push_back(l.name);
+      name.fail("the name of a layer of this file {" + join(names, ", ") + "}: " + what,
+                quote_input(n));
+    }
+    if (it->second == i) name.fail("another layer: " + what, "the layer itself");
+    return it->second;
+  };
+  const std::size_t up =
+      find(item.at("in"), "the layer whose task and learned policy are the context");
+  const Layer& upper = layers[up];
+  if (nodes[up].has("refine") || nodes[up].has("reopen")) {
+    item.at("in").fail("a layer that learns its own parameters only (no refine:, no reopen:)",
+                       "layer '" + upper.name + "', which has " +
+                           (nodes[up].has("refine") ? "refine:" : "reopen:"));
+  }
+  const ConfigNode lower_name = item.at("layer");
+  const std::size_t low = find(lower_name, "the lower layer whose parameters are re-optimised");
+  std::string setting;
+  for (const LayerUse& u : upper.uses) {
+    if (u.layer == layers[low].name) setting = u.setting;
+  }
+  if (setting.empty()) {
+    lower_name.fail("a layer that layer '" + upper.name +
+                        "' uses (refinement re-optimises a "
+                        "lower layer's parameters in the upper layer's task)",
+                    quote_input(layers[low].name));
+  }
+  layer.refine = LayerRefine{layers[low].name, upper.name};
+  layer.config.task = upper.config.task.clone();
+  layer.uses = {{layers[low].name, setting}, {upper.name, kHoldSetting}};
+  layer.reopen.push_back(read_reopen(item, layer, layers[low], taken, true));
 }
 
 // Kahn's algorithm taking the earliest-listed ready layer first; what is left is on a cycle.
@@ -199,6 +254,21 @@ class TempFolder {
   fs::path path_;
 };
 
+// Re-opened or refined parameters as the resolved experiment lists them.
+YAML::Node parameters_yaml(const std::vector<Dimension>& dims) {
+  YAML::Node parameters(YAML::NodeType::Sequence);
+  for (const Dimension& d : dims) {
+    YAML::Node p(YAML::NodeType::Map);
+    p["name"] = d.name;
+    p["increment"] = fmt_num(d.increment);
+    p["lower"] = fmt_num(d.lower);
+    p["upper"] = fmt_num(d.upper);
+    p.SetStyle(YAML::EmitterStyle::Flow);
+    parameters.push_back(p);
+  }
+  return parameters;
+}
+
 }  // namespace
 
 Experiment read_experiment(const fs::path& file) {
@@ -216,11 +286,32 @@ Experiment read_experiment(const fs::path& file) {
   for (const ConfigNode& node : list.items()) {
     node.expect_map();
     node.check_keys(kLayerKeys);
+    const bool refine = node.has("refine");
+    if (refine) {
+      for (const char* key : {"task", "space", "space_file", "uses", "reopen"}) {
+        if (node.has(key)) {
+          node.at(key).fail(std::string("no '") + key +
+                            "' in a refine layer (it learns in the task of the layer named by "
+                            "refine.in, its space the refined parameters)");
+        }
+      }
+      node.check_keys(kRefineLayerKeys);
+    }
     const BackendConfig backend;  // the experiment's, set for every layer by the stack
-    LearnConfig config{
-        file, "", 1, 1, backend, node.at("task"), ParameterSpace(), node.at("learner"),
-        1,    {}, 1, {}};
-    Layer layer{node.at("name").as_string(), std::move(config), {}, {}};
+    // A refine layer's task is set below, from the layer it refines in.
+    LearnConfig config{file,
+                       "",
+                       1,
+                       1,
+                       backend,
+                       refine ? node : node.at("task"),
+                       ParameterSpace(),
+                       node.at("learner"),
+                       1,
+                       {},
+                       1,
+                       {}};
+    Layer layer{node.at("name").as_string(), std::move(config), {}, {}, std::nullopt};
     // Names become folder names (DIR/layers/<name>) and seed labels.
     if (!is_plain_folder_name(layer.name)) node.at("name").fail(kFolderNameRule);
     if (index.contains(layer.name)) {
@@ -231,10 +322,14 @@ Experiment read_experiment(const fs::path& file) {
     index[layer.name] = layers.size();
     layer.config.file = file;
     layer.config.layer = layer.name;
-    read_layer_settings(node, layer.config);
-    const ConfigNode task_name = layer.config.task.at("name");
-    if (!is_task(task_name.as_string())) {
-      task_name.fail("one of the tasks {" + join(task_names(), ", ") + "}");
+    if (refine) {
+      read_learning_settings(node, layer.config);
+    } else {
+      read_layer_settings(node, layer.config);
+      const ConfigNode task_name = layer.config.task.at("name");
+      if (!is_task(task_name.as_string())) {
+        task_name.fail("one of the tasks {" + join(task_names(), ", ") + "}");
+      }
     }
     layers.push_back(std::move(layer));
     nodes.push_back(node);
@@ -275,8 +370,14 @@ Experiment read_experiment(const fs::path& file) {
       layers[i].uses.push_back(use);
     }
   }
-  std::map<std::string, std::string> reopened;
+  // A lower parameter is re-opened by one layer at most, and refined by one layer at most: a
+  // refinement comes after the layers above have learned, so it may refine what one re-opened.
+  std::map<std::string, std::string> reopened, refined;
   for (std::size_t i = 0; i < layers.size(); ++i) {
+    if (const auto refine = nodes[i].get("refine")) {
+      read_refine(*refine, i, layers, nodes, index, refined);
+      continue;
+    }
     if (layers[i].config.task.has("reopen")) {
       layers[i].config.task.at("reopen").fail(
           "no task.reopen in a stack (the layer's `reopen:` key re-opens a lower layer's "
@@ -322,11 +423,16 @@ YAML::Node check_experiment(const Experiment& e) {
     const LearnConfig c = with_inputs(layer, results);
     const auto learner = make_learner(c.learner, c.space, seed.child("learner"));
     const auto task = make_task(c.task, c.space, c.dir());
-    // What the layers above will be handed in its place until it has learned.
+    // What the layers above will be handed in its place until it has learned; a refine layer
+    // hands up the lower layer's result, refined.
     const fs::path stand_in = stand_ins.path() / (layer.name + ".yaml");
-    write_policy_file(
-        stand_in, c.space, c.space.initial(),
-        {{"task", task->name()}, {"layer", layer.name}, {"stand_in", "initial policy"}});
+    if (layer.refine) {
+      fs::copy_file(results.at(layer.refine->layer), stand_in);
+    } else {
+      write_policy_file(
+          stand_in, c.space, c.space.initial(),
+          {{"task", task->name()}, {"layer", layer.name}, {"stand_in", "initial policy"}});
+    }
     results[layer.name] = stand_in;
 
     YAML::Node out(YAML::NodeType::Map);
@@ -340,22 +446,18 @@ YAML::Node check_experiment(const Experiment& e) {
       uses.push_back(entry);
     }
     out["uses"] = uses;
-    if (!layer.reopen.empty()) {
+    if (layer.refine) {
+      YAML::Node refine(YAML::NodeType::Map);
+      refine["layer"] = layer.refine->layer;
+      refine["in"] = layer.refine->in;
+      refine["parameters"] = parameters_yaml(layer.reopen.at(0).parameters);
+      out["refine"] = refine;
+    } else if (!layer.reopen.empty()) {
       YAML::Node reopen(YAML::NodeType::Sequence);
       for (const LayerReopen& r : layer.reopen) {
         YAML::Node entry(YAML::NodeType::Map);
         entry["layer"] = r.layer;
-        YAML::Node parameters(YAML::NodeType::Sequence);
-        for (const Dimension& d : r.parameters) {
-          YAML::Node p(YAML::NodeType::Map);
-          p["name"] = d.name;
-          p["increment"] = fmt_num(d.increment);
-          p["lower"] = fmt_num(d.lower);
-          p["upper"] = fmt_num(d.upper);
-          p.SetStyle(YAML::EmitterStyle::Flow);
-          parameters.push_back(p);
-        }
-        entry["parameters"] = parameters;
+        entry["parameters"] = parameters_yaml(r.parameters);
         reopen.push_back(entry);
       }
       out["reopen"] = reopen;
@@ -371,6 +473,11 @@ YAML::Node check_experiment(const Experiment& e) {
     }
     for (const LayerUse& u : layer.uses) out["task"].remove(u.setting);
     out["task"].remove("reopen");
+    if (layer.refine) {  // its uses, task and space follow from the layers refine: names
+      out.remove("uses");
+      out.remove("task");
+      out.remove("space");
+    }
     layers.push_back(out);
   }
   resolved["layers"] = layers;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,26 @@ struct LayerReopen {
   std::vector<Dimension> parameters;
 };
 
+// `refine: {layer: gait, in: acquisition, parameters: [...]}`: a layer that re-optimises named
+// parameters of a lower layer (`layer`) in the task of a layer above it (`in`), that layer's
+// learned policy held fixed (previous learned layer refinement, MacAlpine & Stone 2018). It is
+// built as a layer that uses both, with the upper layer's task, `hold:` (tasks/reopened_task.hpp)
+// the upper result and `reopen` the named lower parameters: its space is those parameters only.
+// The result it hands the layers that use it is the refined lower result (parts/<layer>.yaml).
+struct LayerRefine {
+  std::string layer;  // the lower layer whose parameters are re-optimised
+  std::string in;     // the upper layer whose task and held policy are the context
+};
+
+// The task setting through which a refine layer is handed the upper layer's result to hold.
+inline constexpr const char* kHoldSetting = "hold";
+
 struct Layer {
   std::string name;
   LearnConfig config;  // seed and robots are the stack's; config.task holds no input settings
   std::vector<LayerUse> uses;
   std::vector<LayerReopen> reopen;
+  std::optional<LayerRefine> refine;
 };
 
 // The layer's learn config with each used lower layer's result file written into its task

@@ -346,6 +346,12 @@ std::string describe(const Layer& l, std::size_t k, std::size_t n) {
                   "': task " + l.config.task.at("name").as_string() + ", learner " +
                   l.config.learner.at("name").as_string();
   for (const LayerUse& u : l.uses) s += ", " + u.setting + " <- layer '" + u.layer + "'";
+  if (l.refine) {
+    std::vector<std::string> names;
+    for (const Dimension& d : l.reopen.at(0).parameters) names.push_back(d.name);
+    return s + ", refining {" + join(names, ", ") + "} of layer '" + l.refine->layer +
+           "' in layer '" + l.refine->in + "''s task, its policy held";
+  }
   for (const LayerReopen& r : l.reopen) {
     std::vector<std::string> names;
     for (const Dimension& d : r.parameters) names.push_back(d.name);
@@ -370,12 +376,12 @@ struct PartsPlan {
 // Reads the experiment's tree: call it holding the stack's lock when layers learn at the same
 // time. The configs it returns are the caller's own.
 PartsPlan plan_parts(const Experiment& e, const Layer& layer,
-                     const std::map<std::string, fs::path>& results) {
-  PartsPlan plan{with_inputs(layer, results), {}};
+                     const std::map<std::string, fs::path>& handed) {
+  PartsPlan plan{with_inputs(layer, handed), {}};
   for (const LayerReopen& r : layer.reopen) {
     for (const Layer& l : e.layers) {
       if (l.name != r.layer) continue;
-      LearnConfig c = with_inputs(l, results);
+      LearnConfig c = with_inputs(l, handed);
       c.learner = c.learner.clone();
       plan.lowers.emplace_back(&l, std::move(c));
     }
@@ -383,9 +389,11 @@ PartsPlan plan_parts(const Experiment& e, const Layer& layer,
   return plan;
 }
 
+// `results`: every layer's result.yaml; `handed`: what each layer hands the layers that use it.
 void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
                  const StackDirectory& dir, const std::map<std::string, fs::path>& results,
-                 RobotPool* pool, std::ostream& progress) {
+                 const std::map<std::string, fs::path>& handed, RobotPool* pool,
+                 std::ostream& progress) {
   const Policy policy = read_policy_file(results.at(layer.name).string(), plan.joint.space);
   // The joint policy split as the re-opened task itself splits it (tasks/reopened_task.hpp).
   const ReopenedSplit split =
@@ -398,7 +406,7 @@ void write_parts(const PartsPlan& plan, const Experiment& e, const Layer& layer,
   for (std::size_t i = 0; i < layer.reopen.size(); ++i) {
     const LayerReopen& r = layer.reopen[i];
     const auto& [lower, config] = plan.lowers.at(i);
-    const fs::path original = results.at(r.layer);
+    const fs::path original = handed.at(r.layer);
     const auto part =
         std::find_if(split.lowers.begin(), split.lowers.end(),
                      [&](const ReopenedSplit::Lower& l) { return l.setting == r.setting; });
@@ -498,6 +506,11 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
   }
   std::map<std::string, fs::path> results;
   for (const Layer& l : e.layers) results[l.name] = dir.root / manifest.find(l.name)->result();
+  // A refine layer hands the layers above the lower result it refined, not its own result.
+  std::map<std::string, fs::path> handed = results;
+  for (const Layer& l : e.layers) {
+    if (l.refine) handed[l.name] = dir.root / layer_part(l.name, l.refine->layer);
+  }
 
   const std::size_t n = e.layers.size();
   std::vector<StackLayerSummary> summaries(n);
@@ -542,7 +555,8 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
     // (check_unrecorded_result made sure it is the layer's own).
     if (fs::exists(results[layer.name])) {
       if (!layer.reopen.empty()) {
-        write_parts(plan_parts(e, layer, results), e, layer, dir, results, nullptr, progress);
+        write_parts(plan_parts(e, layer, handed), e, layer, dir, results, handed, nullptr,
+                    progress);
       }
       finish(k, false);
       return std::nullopt;
@@ -556,7 +570,7 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
     fs::create_directories(dir.root / "layers");
     // A config of its own (with_inputs copies the task node; the learner's is copied here): a
     // layer learning beside others never reads YAML memory another thread reads.
-    LearnConfig config = with_inputs(layer, results);
+    LearnConfig config = with_inputs(layer, handed);
     config.learner = config.learner.clone();
     return config;
   };
@@ -582,7 +596,8 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
                    {.pool = nullptr, .observer = observer, .label = label(k)});
       const Layer& layer = e.layers[k];
       if (!layer.reopen.empty()) {
-        write_parts(plan_parts(e, layer, results), e, layer, dir, results, nullptr, progress);
+        write_parts(plan_parts(e, layer, handed), e, layer, dir, results, handed, nullptr,
+                    progress);
       }
       finish(k, true);
     }
@@ -639,9 +654,9 @@ StackSummary run_stack(const Experiment& e, const fs::path& out, StackResume how
               std::optional<PartsPlan> plan;
               {
                 const std::lock_guard<std::mutex> guard(lock);
-                plan.emplace(plan_parts(e, layer, results));
+                plan.emplace(plan_parts(e, layer, handed));
               }
-              write_parts(*plan, e, layer, dir, results, &pool, lines);
+              write_parts(*plan, e, layer, dir, results, handed, &pool, lines);
             }
           } catch (...) {
             error = std::current_exception();

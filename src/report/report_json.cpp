@@ -65,6 +65,7 @@ ojson report_json(const RunReport& run) {
                       {"curve", curve},
                       {"outcomes", outcomes}};
     if (!l.reopened.empty()) layers[l.name]["reopened"] = l.reopened;
+    if (!l.held.empty()) layers[l.name]["held"] = l.held;
     for (const LayerReport::Refined& f : l.refined) {
       layers[l.name]["refined"][f.layer] = {{"score", f.score},
                                             {"score_unit", f.score_unit},

@@ -41,7 +41,12 @@ void layer_section(std::ostringstream& md, const LayerReport& l, std::size_t k,
      << (l.uses.empty() ? std::string("nothing (a bottom layer)")
                         : markdown_text(join(l.uses, ", ")))
      << "\n";
-  if (!l.reopened.empty()) {
+  if (!l.reopened.empty() && !l.held.empty()) {
+    md << "- a refinement: learned only lower parameters, " << markdown_text(join(l.reopened, ", "))
+       << ", in this task with the task's own parameters held at " << markdown_code(l.held)
+       << " (the refined lower result and the held policy are in its parts/ folder in a "
+          "stack)\n";
+  } else if (!l.reopened.empty()) {
     md << "- re-opened from below, learned with its own parameters: "
        << markdown_text(join(l.reopened, ", "))
        << " (the refined lower result and the layer's own part are in its parts/ folder in a "

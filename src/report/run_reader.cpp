@@ -78,6 +78,15 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
         r.reopened.push_back(setting + "." + p.as_string());
       }
     }
+    if (const auto hold = config.at("task").get("hold"); hold && hold->is_scalar()) {
+      // In a stack, the upper result's place in the stack's folder (layers/<upper>/result.yaml).
+      const fs::path held = hold->as_string();
+      const fs::path rel =
+          held.lexically_relative(fs::absolute(layer_dir).parent_path().parent_path());
+      r.held = !rel.empty() && *rel.begin() != ".." ? rel.string() : held.string();
+    } else if (hold) {
+      r.held = "inline";
+    }
     std::error_code ec;
     std::vector<fs::path> parts;
     if (fs::is_directory(layer_dir / "parts", ec)) {

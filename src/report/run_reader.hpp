@@ -50,6 +50,9 @@ struct LayerReport {
   // Lower-layer parameters the layer learned with its own (task.reopen): "setting.parameter",
   // as its space names them (docs/layered-learning.md, "Overlapping layers").
   std::vector<std::string> reopened;
+  // With task.hold (a refinement): the layer's own parameters were held at this policy file's
+  // values and only the re-opened ones learned.
+  std::string held;
   // In a stack, each lower layer's result as this layer refined it (parts/<lower>.yaml), measured
   // in the lower layer's task on the trials of its final evaluation, beside its own result's score.
   struct Refined {

@@ -71,10 +71,14 @@ std::string diff(const YAML::Node& a, const YAML::Node& b, const std::string& pa
 
 void read_layer_settings(const ConfigNode& root, LearnConfig& c) {
   c.task = root.at("task");
-  c.learner = root.at("learner");
   c.task.expect_map();
-  c.learner.expect_map();
   c.space = read_space(root, c.dir());
+  read_learning_settings(root, c);
+}
+
+void read_learning_settings(const ConfigNode& root, LearnConfig& c) {
+  c.learner = root.at("learner");
+  c.learner.expect_map();
   c.trials_per_policy = bounded_int(root.at("trials_per_policy"), 1, 1000000);
   const ConfigNode budget = root.at("budget");
   budget.check_keys({"iterations", "trials"});

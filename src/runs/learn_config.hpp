@@ -46,6 +46,9 @@ LearnConfig read_learn_config(const std::filesystem::path& file);
 // trials_per_policy, budget, final_trials) from `node` into `config`; `config.file` must be set
 // (relative paths start at its folder). Keys are not checked here: the caller knows which belong.
 void read_layer_settings(const ConfigNode& node, LearnConfig& config);
+// The part of them that is about learning alone (learner, trials_per_policy, budget,
+// final_trials): what a stack's refine layer gives, its task and space coming from other layers.
+void read_learning_settings(const ConfigNode& node, LearnConfig& config);
 // `seed:` (a whole number >= 0) and `robots:` (1 to 1024), as in a learn config.
 std::uint64_t read_seed(const ConfigNode& node);
 int read_robots(const ConfigNode& node);

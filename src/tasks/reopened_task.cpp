@@ -2,6 +2,7 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -45,8 +46,8 @@ struct InnerRecipe {
 class ReopenedWorker final : public Worker {
  public:
   ReopenedWorker(InnerRecipe recipe, const std::vector<ReopenedParameter>& reopened,
-                 const std::vector<std::size_t>& own_index)
-      : recipe_(std::move(recipe)), reopened_(reopened), own_index_(own_index) {}
+                 const std::vector<std::size_t>& own_index, const Policy& held)
+      : recipe_(std::move(recipe)), reopened_(reopened), own_index_(own_index), held_(held) {}
 
   std::vector<TrialOutcome> evaluate(const Policy& policy, int trials, const Seed& seed,
                                      const TrialCallback& on_trial) override {
@@ -62,6 +63,7 @@ class ReopenedWorker final : public Worker {
       worker_ = task_->make_worker();
       values_ = values;
     }
+    if (held_.size() > 0) return worker_->evaluate(held_, trials, seed, on_trial);
     Policy own(static_cast<Eigen::Index>(own_index_.size()));
     for (std::size_t i = 0; i < own_index_.size(); ++i) {
       own[static_cast<Eigen::Index>(i)] = policy[static_cast<Eigen::Index>(own_index_[i])];
@@ -73,6 +75,7 @@ class ReopenedWorker final : public Worker {
   InnerRecipe recipe_;
   std::vector<ReopenedParameter> reopened_;
   std::vector<std::size_t> own_index_;
+  Policy held_;  // with `hold:`, the task's own parameters, the same in every trial
   std::vector<double> values_;
   std::unique_ptr<Task> task_;
   std::unique_ptr<Worker> worker_;
@@ -81,11 +84,12 @@ class ReopenedWorker final : public Worker {
 class ReopenedTask final : public Task {
  public:
   ReopenedTask(InnerRecipe recipe, ParameterSpace space, std::vector<ReopenedParameter> reopened,
-               std::vector<std::size_t> own_index, std::unique_ptr<Task> prototype)
+               std::vector<std::size_t> own_index, Policy held, std::unique_ptr<Task> prototype)
       : recipe_(std::move(recipe)),
         space_(std::move(space)),
         reopened_(std::move(reopened)),
         own_index_(std::move(own_index)),
+        held_(std::move(held)),
         prototype_(std::move(prototype)) {}
 
   std::string name() const override { return prototype_->name(); }
@@ -93,7 +97,7 @@ class ReopenedTask final : public Task {
   std::string score_unit() const override { return prototype_->score_unit(); }
   std::unique_ptr<Worker> make_worker() const override {
     const std::lock_guard<std::mutex> guard(copy_lock_);
-    return std::make_unique<ReopenedWorker>(recipe_.copy(), reopened_, own_index_);
+    return std::make_unique<ReopenedWorker>(recipe_.copy(), reopened_, own_index_, held_);
   }
   double aggregate(std::span<const TrialOutcome> trials) const override {
     return prototype_->aggregate(trials);
@@ -107,9 +111,36 @@ class ReopenedTask final : public Task {
   ParameterSpace space_;
   std::vector<ReopenedParameter> reopened_;
   std::vector<std::size_t> own_index_;
+  Policy held_;
   std::unique_ptr<Task> prototype_;  // the inner task at the space's initial policy
   mutable std::mutex copy_lock_;     // make_worker may be called from several threads
 };
+
+// `hold: FILE` (or the policy inline): the task's own parameters held at a learned policy's values
+// while the layer learns only re-opened ones (previous learned layer refinement). Each becomes a
+// dimension of the inner task's own space pinned at its value (lower = initial = upper), in the
+// policy's order.
+struct Held {
+  ParameterSpace space;
+  Policy values;
+  std::string file;
+};
+std::optional<Held> read_held(const ConfigNode& node, const std::filesystem::path& config_dir) {
+  const auto hold = node.get("hold");
+  if (!hold) return std::nullopt;
+  const PolicySetting held = read_policy_setting(*hold, config_dir);
+  std::vector<Dimension> dims;
+  std::vector<double> values;
+  for (const std::string& name : held.policy.keys()) {
+    const double v = held.policy.at(name).as_double();
+    dims.push_back({name, "", v, 1.0, v, v});
+    values.push_back(v);
+  }
+  if (dims.empty()) hold->fail("a policy {parameter: value, ...} of the task's own parameters");
+  return Held{ParameterSpace(std::move(dims)),
+              Eigen::Map<const Policy>(values.data(), static_cast<Eigen::Index>(values.size())),
+              held.file};
+}
 
 }  // namespace
 
@@ -176,11 +207,19 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
     own.push_back(space[i]);
     own_index.push_back(i);
   }
-  if (own.empty()) {
-    reopen.fail("at least one parameter of the task's own in the space beside the re-opened ones",
-                "a space of re-opened parameters only");
+  const std::optional<Held> held = read_held(node, config_dir);
+  if (held && !own.empty()) {
+    node.at("hold").fail("a space of re-opened parameters only (hold: fixes the task's own)",
+                         "a space with '" + own.front().name + "' too");
   }
-  recipe.own = ParameterSpace(std::move(own));
+  if (!held && own.empty()) {
+    reopen.fail(
+        "at least one parameter of the task's own in the space beside the re-opened ones "
+        "(or `hold:` a policy of them, to refine only the re-opened ones)",
+        "a space of re-opened parameters only");
+  }
+  recipe.own = held ? held->space : ParameterSpace(std::move(own));
+  inner_yaml.remove("hold");
   // Built at the initial policy and at both corners of the re-opened bounds: a lower policy the
   // inner task refuses is refused here, not in a trial.
   const auto at = [&](auto pick) {
@@ -192,7 +231,8 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
   at([](const Dimension& d) { return d.upper; });
   std::unique_ptr<Task> prototype = at([](const Dimension& d) { return d.initial; });
   return std::make_unique<ReopenedTask>(std::move(recipe), space, std::move(reopened),
-                                        std::move(own_index), std::move(prototype));
+                                        std::move(own_index), held ? held->values : Policy(),
+                                        std::move(prototype));
 }
 
 ReopenedSplit split_reopened_policy(const ConfigNode& node, const ParameterSpace& space,
@@ -223,6 +263,11 @@ ReopenedSplit split_reopened_policy(const ConfigNode& node, const ParameterSpace
     if (taken.contains(i)) continue;
     own.push_back(space[i]);
     values.push_back(joint[static_cast<Eigen::Index>(i)]);
+  }
+  if (std::optional<Held> held = read_held(node, config_dir)) {
+    split.own_space = std::move(held->space);
+    split.own = std::move(held->values);
+    return split;
   }
   split.own_space = ParameterSpace(std::move(own));
   split.own = Eigen::Map<const Policy>(values.data(), static_cast<Eigen::Index>(values.size()));

@@ -8,6 +8,10 @@
 // A trial of policy p runs the inner task on p's own parameters, handed the lower policy with
 // the re-opened parameters set to p's values: the same trial the inner task runs when it is
 // given that lower policy from the start.
+// With `hold: POLICY` (a policy file or inline map of the task's own parameters) the space holds
+// the re-opened dimensions only and every trial runs the inner task on the held policy: previous
+// learned layer refinement (a lower layer's parameters re-optimised in the task of a layer above,
+// that layer's learned policy fixed). parts/own.yaml is then the held policy.
 #pragma once
 
 #include <filesystem>
@@ -35,7 +39,8 @@ struct ReopenedParameter {
 // Builds the task of `node` (which has a `reopen:` key) with `inner`, the factory of the task the
 // node names. Everything is checked now, each problem an InputError naming the key: `reopen:`
 // names input settings of the task that the node sets, parameters of their lower policies, each
-// once; the space has a dimension for each and at least one of the task's own; and the inner
+// once; the space has a dimension for each and at least one of the task's own (none with
+// `hold:`, which then gives them all); and the inner
 // task accepts the lower policies with the re-opened parameters at their lower and at their
 // upper bounds, so no trial can be refused later.
 std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const ParameterSpace& space,

@@ -176,6 +176,33 @@ TEST_F(RunCommand, AnOverlappingStackKilledWhileItsUpperLayerLearnsOrFreezesResu
   }
 }
 
+TEST_F(RunCommand, ARefiningStackKilledWhileItsRefineLayerLearnsOrFreezesResumesToTheSameFiles) {
+  const auto cfg = write("refine.yaml", testing::refining_experiment(2)).string();
+  ASSERT_EQ(run(cfg, "whole").status, 0);
+  // The report says what the refine layer learned and what it held.
+  EXPECT_NE(read(dir_ / "whole/report.md")
+                .find("a refinement: learned only lower parameters, lower.a, lower.b, in this task "
+                      "with the task's own parameters held at `layers/top/result.yaml`"),
+            std::string::npos);
+  const std::vector<KillPoint> points = {
+      {"learning", "layers/base_refined/iterations.jsonl", "\n", 3},
+      {"freezing", "layers/base_refined/result.yaml", "policy", 1},
+  };
+  for (const KillPoint& p : points) {
+    const std::string out = "killed-" + p.name;
+    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
+    const auto resumed = run(cfg, out, {"--resume"});
+    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
+    for (const std::string file :
+         {"experiment.yaml", "manifest.json", "report.json", "layers/top/result.yaml",
+          "layers/base_refined/result.yaml", "layers/base_refined/parts/base.yaml",
+          "layers/base_refined/parts/base_refined.yaml", "layers/base_refined/iterations.jsonl",
+          "layers/top_again/result.yaml"}) {
+      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
+    }
+  }
+}
+
 TEST_F(RunCommand, RefusesBadExperimentsWithStatusTwoAMessageAndNoDirectory) {
   const std::string good = testing::two_layer_experiment();
   struct Case {

@@ -51,4 +51,31 @@ inline std::string reopening_experiment(
   return e;
 }
 
+// The two-layer stack, then a layer refining base's a and b in top's task with top's policy held
+// (`refine:`), and a layer above it handed the refined base result.
+inline std::string refine_layer() {
+  return R"(  - name: base_refined
+    refine: {layer: base, in: top, parameters: [a, {name: b, increment: 0.25}]}
+    learner: {name: policy_gradient, policies_per_iteration: 8, include_base: true}
+    trials_per_policy: 2
+    budget: {iterations: 8}
+    final_trials: 20
+)";
+}
+inline std::string refining_experiment(int trial_wall_ms = 0) {
+  const std::string ms = std::to_string(trial_wall_ms);
+  return two_layer_experiment(trial_wall_ms) + refine_layer() + R"(  - name: top_again
+    uses: [{layer: base_refined, as: lower}]
+    task: {name: shifted_quadratic, offset: {x: 1}, shift: {x: a, y: b}, noise_sd: 0.5, trial_wall_ms: )" +
+         ms + R"(}
+    space:
+      - {name: x, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, include_base: true}
+    trials_per_policy: 2
+    budget: {iterations: 4}
+    final_trials: 20
+)";
+}
+
 }  // namespace laylearn::testing

@@ -118,5 +118,48 @@ TEST_F(ReopenedTaskTest, RefusesWhatCannotBeReopenedNamingTheKey) {
             std::string::npos);
 }
 
+// `hold:`: the task's own parameters fixed at a learned policy, only the re-opened ones in the
+// space (previous learned layer refinement).
+TEST_F(ReopenedTaskTest, AHeldPolicysTrialIsTheInnerTasksTrialOnThatPolicy) {
+  std::ofstream(dir_ / "upper.yaml") << "policy:\n  x: 3\n  y: -1.5\nscore: -2\n";
+  const ParameterSpace lower_only({{"lower.a", "mm", 2.5, 0.5, -6, 6}});
+  const auto t = task(
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+      "noise_sd: 0.5, reopen: {lower: [a]}, hold: upper.yaml}",
+      lower_only);
+  EXPECT_EQ(t->space(), lower_only);
+  // a = 1: the trials of the inner task on the lower policy (1, -4) at (x, y) = (3, -1.5).
+  const auto trials =
+      t->make_worker()->evaluate(Eigen::VectorXd::Constant(1, 1.0), 5, Seed(4), nullptr);
+  const auto inner =
+      make_task(ConfigNode::parse("{name: shifted_quadratic, lower: {a: 1, b: -4}, offset: {x: 1}, "
+                                  "shift: {x: a, y: b}, noise_sd: 0.5}",
+                                  "i.yaml"),
+                kOwn, dir_);
+  EXPECT_EQ(trials, inner->make_worker()->evaluate(Eigen::Vector2d(3, -1.5), 5, Seed(4), nullptr));
+  // The split: the held policy is the task's own part, the lower one carries the learned a.
+  const ReopenedSplit split = split_reopened_policy(
+      ConfigNode::parse("{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, "
+                        "shift: {x: a, y: b}, reopen: {lower: [a]}, hold: upper.yaml}",
+                        "t.yaml"),
+      lower_only, Eigen::VectorXd::Constant(1, 1.0), dir_);
+  EXPECT_EQ(split.own_space.names(), (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(split.own, Eigen::Vector2d(3, -1.5));
+  ASSERT_EQ(split.lowers.size(), 1u);
+  EXPECT_EQ(split.lowers[0].policy,
+            (std::vector<std::pair<std::string, double>>{{"a", 1.0}, {"b", -4.0}}));
+  // With hold:, the space holds the re-opened parameters only; a hold that is no policy is
+  // refused naming the key.
+  const std::string base =
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+      "reopen: {lower: [a]}, ";
+  EXPECT_NE(error_of(base + "hold: upper.yaml}")
+                .find("key 'hold': expected a space of "
+                      "re-opened parameters only"),
+            std::string::npos)
+      << error_of(base + "hold: upper.yaml}");
+  EXPECT_NE(error_of(base + "hold: missing.yaml}", lower_only).find("hold"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace laylearn
