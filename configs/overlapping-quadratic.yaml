@@ -7,7 +7,10 @@
 # (x, y, a, b) = (1, 0, 0, 0). Both learn with the same learner, iterations and trials.
 # `bottom_refined` is previous learned layer refinement: a and b re-optimised in top's task with
 # top's (x, y) held, which can reach -((x - 1)^2 + y^2) / 2 and no more; `top_on_refined` learns
-# the upper task again on the refined bottom. About two seconds on 2 cores.
+# the upper task again on the refined bottom. `top_alone` learns the upper task apart, on a lower
+# policy fixed at (0, 0), and `joined` joins it with the bottom layer at the seam (combining
+# independently learned behaviours): only a and x are learned, b and y held, so it can reach
+# -((y - b)^2 + b^2) and no more. About three seconds on 2 cores.
 #   laylearn run configs/overlapping-quadratic.yaml --out runs/overlapping-quadratic
 seed: 1
 robots: 2
@@ -61,4 +64,20 @@ layers:
     learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
     trials_per_policy: 3
     budget: {iterations: 30}
+    final_trials: 30
+  - name: top_alone
+    task: {name: shifted_quadratic, lower: {a: 0, b: 0}, offset: {x: 1}, shift: {x: a, y: b},
+           prefer: {a: 0, b: 0}, noise_sd: 1}
+    space:
+      - {name: x, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 30}
+    final_trials: 30
+  - name: joined
+    seam: {layer: bottom, in: top_alone, parameters: [a], own: [x]}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 15}
     final_trials: 30

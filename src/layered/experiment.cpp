@@ -22,14 +22,14 @@ namespace laylearn {
 namespace fs = std::filesystem;
 namespace {
 
-const std::vector<std::string> kLayerKeys = {"name",       "uses",        "reopen",
-                                             "refine",     "task",        "space",
-                                             "space_file", "learner",     "trials_per_policy",
-                                             "budget",     "final_trials"};
+const std::vector<std::string> kLayerKeys = {
+    "name",   "uses",        "reopen",     "refine",  "seam",
+    "task",   "space",       "space_file", "learner", "trials_per_policy",
+    "budget", "final_trials"};
 
 // A refine layer's task and space come from the layers it names: it gives only how to learn.
 const std::vector<std::string> kRefineLayerKeys = {
-    "name", "refine", "learner", "trials_per_policy", "budget", "final_trials"};
+    "name", "refine", "seam", "learner", "trials_per_policy", "budget", "final_trials"};
 
 std::string setting_names(const std::vector<TaskInput>& inputs) {
   std::vector<std::string> names;
@@ -73,6 +73,35 @@ LayerUse read_use(const ConfigNode& item, const std::string& task,
   return use;
 }
 
+// NAME or {name, increment, lower, upper}: a parameter of layer `from`'s space, with its unit,
+// increment and bounds unless given (given bounds inside the layer's, an increment above 0).
+Dimension read_named_dimension(const ConfigNode& p, const Layer& from) {
+  if (p.is_map()) p.check_keys({"name", "increment", "lower", "upper"});
+  // Never assign one ConfigNode to another: a yaml-cpp node's assignment writes into the tree.
+  const std::optional<ConfigNode> name_node = p.is_map() ? p.at("name") : p;
+  const std::string name = name_node->as_string();
+  const auto index = from.config.space.index_of(name);
+  if (!index) {
+    name_node->fail(
+        "a parameter of layer '" + from.name + "' {" + join(from.config.space.names(), ", ") + "}",
+        quote_input(name));
+  }
+  Dimension d = from.config.space[*index];
+  if (p.is_map()) {
+    d.increment = p.get_double("increment", d.increment);
+    d.lower = p.get_double("lower", d.lower);
+    d.upper = p.get_double("upper", d.upper);
+    const Dimension& b = from.config.space[*index];
+    if (!(d.increment > 0)) p.at("increment").fail("a number above 0");
+    if (!(d.lower >= b.lower && d.upper <= b.upper && d.lower <= d.upper)) {
+      p.fail("bounds lower <= upper inside layer '" + from.name + "''s [" + fmt_num(b.lower) +
+                 ", " + fmt_num(b.upper) + "]",
+             "[" + fmt_num(d.lower) + ", " + fmt_num(d.upper) + "]");
+    }
+  }
+  return d;
+}
+
 // One entry of `reopen:`: {layer: NAME, parameters: [NAME or {name, increment, lower, upper}]}.
 // `taken` holds every lower parameter re-opened so far ("gait.front_body_height" -> the layer
 // re-opening it): a lower parameter is re-opened by one layer at most. A refine layer's
@@ -90,29 +119,10 @@ LayerReopen read_reopen(const ConfigNode& item, const Layer& layer, const Layer&
               join(lower.config.space.names(), ", ") + "}");
   }
   for (const ConfigNode& p : list.items()) {
-    if (p.is_map()) p.check_keys({"name", "increment", "lower", "upper"});
+    const Dimension d = read_named_dimension(p, lower);
+    const std::string& name = d.name;
     // Never assign one ConfigNode to another: a yaml-cpp node's assignment writes into the tree.
     const std::optional<ConfigNode> name_node = p.is_map() ? p.at("name") : p;
-    const std::string name = name_node->as_string();
-    const auto index = lower.config.space.index_of(name);
-    if (!index) {
-      name_node->fail("a parameter of layer '" + lower.name + "' {" +
-                          join(lower.config.space.names(), ", ") + "}",
-                      quote_input(name));
-    }
-    Dimension d = lower.config.space[*index];
-    if (p.is_map()) {
-      d.increment = p.get_double("increment", d.increment);
-      d.lower = p.get_double("lower", d.lower);
-      d.upper = p.get_double("upper", d.upper);
-      const Dimension& b = lower.config.space[*index];
-      if (!(d.increment > 0)) p.at("increment").fail("a number above 0");
-      if (!(d.lower >= b.lower && d.upper <= b.upper && d.lower <= d.upper)) {
-        p.fail("bounds lower <= upper inside layer '" + lower.name + "''s [" + fmt_num(b.lower) +
-                   ", " + fmt_num(b.upper) + "]",
-               "[" + fmt_num(d.lower) + ", " + fmt_num(d.upper) + "]");
-      }
-    }
     const std::string key = lower.name + "." + name;
     if (const auto it = taken.find(key); it != taken.end()) {
       name_node->fail(
@@ -135,13 +145,21 @@ LayerReopen read_reopen(const ConfigNode& item, const Layer& layer, const Layer&
 
 // `refine: {layer: LOWER, in: UPPER, parameters: [...]}` of layer i: the layer uses LOWER (through
 // the setting UPPER takes it by) and UPPER (to hold its policy), learns in a copy of UPPER's task,
-// and re-opens the named parameters of LOWER (read_reopen: the same rules and the same `taken`).
+// and re-opens the named parameters of LOWER (read_reopen: the same rules, its own `taken`).
+// `seam: {layer: LOWER, in: UPPER, as: SETTING, parameters: [...], own: [...]}` is the same for
+// two layers learned apart: LOWER need not be a layer UPPER uses (it is handed to UPPER's task
+// through SETTING, by default the one UPPER takes LOWER or its only lower result by), and the
+// parameters of UPPER's named in `own` are learned too.
 void read_refine(const ConfigNode& item, std::size_t i, std::vector<Layer>& layers,
                  const std::vector<ConfigNode>& nodes,
                  const std::map<std::string, std::size_t>& index,
-                 std::map<std::string, std::string>& taken) {
+                 std::map<std::string, std::string>& taken, bool seam) {
   item.expect_map();
-  item.check_keys({"layer", "in", "parameters"});
+  if (seam) {
+    item.check_keys({"layer", "in", "as", "parameters", "own"});
+  } else {
+    item.check_keys({"layer", "in", "parameters"});
+  }
   Layer& layer = layers[i];
   const auto find = [&](const ConfigNode& name, const std::string& what) -> std::size_t {
     const std::string n = name.as_string();
@@ -158,10 +176,13 @@ void read_refine(const ConfigNode& item, std::size_t i, std::vector<Layer>& laye
   const std::size_t up =
       find(item.at("in"), "the layer whose task and learned policy are the context");
   const Layer& upper = layers[up];
-  if (nodes[up].has("refine") || nodes[up].has("reopen")) {
-    item.at("in").fail("a layer that learns its own parameters only (no refine:, no reopen:)",
-                       "layer '" + upper.name + "', which has " +
-                           (nodes[up].has("refine") ? "refine:" : "reopen:"));
+  for (const char* form : {"refine", "seam", "reopen"}) {
+    if (nodes[up].has(form)) {
+      item.at("in").fail(
+          "a layer that learns its own parameters only (no refine:, seam: or "
+          "reopen:)",
+          "layer '" + upper.name + "', which has " + form + ":");
+    }
   }
   const ConfigNode lower_name = item.at("layer");
   const std::size_t low = find(lower_name, "the lower layer whose parameters are re-optimised");
@@ -169,15 +190,52 @@ void read_refine(const ConfigNode& item, std::size_t i, std::vector<Layer>& laye
   for (const LayerUse& u : upper.uses) {
     if (u.layer == layers[low].name) setting = u.setting;
   }
-  if (setting.empty()) {
+  const std::string task = upper.config.task.at("name").as_string();
+  const std::vector<TaskInput>& inputs = task_inputs(task);
+  if (seam) {
+    if (const auto as = item.get("as")) {
+      setting.clear();
+      for (const TaskInput& in : inputs) {
+        if (in.setting == as->as_string()) setting = in.setting;
+      }
+      if (setting.empty()) {
+        as->fail("a setting through which task '" + task +
+                 "' takes a lower-layer result: one of {" + setting_names(inputs) + "}");
+      }
+    } else if (setting.empty() && inputs.size() == 1) {
+      setting = inputs[0].setting;
+    } else if (setting.empty()) {
+      item.fail("seam.as naming the setting of task '" + task + "' that takes layer '" +
+                    layers[low].name + "': one of {" + setting_names(inputs) + "}",
+                inputs.empty() ? "a task that takes no lower-layer results" : "no as:");
+    }
+  } else if (setting.empty()) {
     lower_name.fail("a layer that layer '" + upper.name +
                         "' uses (refinement re-optimises a "
                         "lower layer's parameters in the upper layer's task)",
                     quote_input(layers[low].name));
   }
-  layer.refine = LayerRefine{layers[low].name, upper.name};
+  layer.refine = LayerRefine{layers[low].name, upper.name, seam};
   layer.config.task = upper.config.task.clone();
+  // A seam's lower result replaces whatever the upper task was given there.
+  YAML::Node task_yaml = layer.config.task.yaml();
+  task_yaml.remove(setting);
   layer.uses = {{layers[low].name, setting}, {upper.name, kHoldSetting}};
+  if (const auto own = item.get("own")) {
+    if (!own->is_list() || own->items().empty()) {
+      own->fail("a list of one or more parameters of layer '" + upper.name + "' {" +
+                join(upper.config.space.names(), ", ") + "}");
+    }
+    std::vector<Dimension> dims;
+    for (const ConfigNode& p : own->items()) {
+      Dimension d = read_named_dimension(p, upper);
+      for (const Dimension& e : dims) {
+        if (e.name == d.name) p.fail("each parameter once", quote_input(d.name) + " again");
+      }
+      dims.push_back(std::move(d));
+    }
+    layer.config.space = ParameterSpace(std::move(dims));
+  }
   layer.reopen.push_back(read_reopen(item, layer, layers[low], taken, true));
 }
 
@@ -286,13 +344,16 @@ Experiment read_experiment(const fs::path& file) {
   for (const ConfigNode& node : list.items()) {
     node.expect_map();
     node.check_keys(kLayerKeys);
-    const bool refine = node.has("refine");
+    const bool refine = node.has("refine") || node.has("seam");
+    if (node.has("refine") && node.has("seam")) {
+      node.at("seam").fail("refine: or seam:, not both");
+    }
     if (refine) {
       for (const char* key : {"task", "space", "space_file", "uses", "reopen"}) {
         if (node.has(key)) {
           node.at(key).fail(std::string("no '") + key +
-                            "' in a refine layer (it learns in the task of the layer named by "
-                            "refine.in, its space the refined parameters)");
+                            "' in a refine or seam layer (it learns in the task of the layer its "
+                            "`in:` names, its space the parameters it names)");
         }
       }
       node.check_keys(kRefineLayerKeys);
@@ -370,12 +431,19 @@ Experiment read_experiment(const fs::path& file) {
       layers[i].uses.push_back(use);
     }
   }
-  // A lower parameter is re-opened by one layer at most, and refined by one layer at most: a
-  // refinement comes after the layers above have learned, so it may refine what one re-opened.
-  std::map<std::string, std::string> reopened, refined;
+  // A lower parameter is re-opened by one layer at most (the layers above it are handed one
+  // joint result). A refinement or seam comes after the layers it names have learned and writes
+  // its refined lower result as a part of its own, so several may refine one parameter; each
+  // names a parameter once.
+  std::map<std::string, std::string> reopened;
   for (std::size_t i = 0; i < layers.size(); ++i) {
+    std::map<std::string, std::string> refined;
     if (const auto refine = nodes[i].get("refine")) {
-      read_refine(*refine, i, layers, nodes, index, refined);
+      read_refine(*refine, i, layers, nodes, index, refined, false);
+      continue;
+    }
+    if (const auto seam = nodes[i].get("seam")) {
+      read_refine(*seam, i, layers, nodes, index, refined, true);
       continue;
     }
     if (layers[i].config.task.has("reopen")) {
@@ -450,8 +518,12 @@ YAML::Node check_experiment(const Experiment& e) {
       YAML::Node refine(YAML::NodeType::Map);
       refine["layer"] = layer.refine->layer;
       refine["in"] = layer.refine->in;
+      if (layer.refine->seam) refine["as"] = layer.reopen.at(0).setting;
       refine["parameters"] = parameters_yaml(layer.reopen.at(0).parameters);
-      out["refine"] = refine;
+      if (layer.refine->seam && !layer.config.space.dimensions().empty()) {
+        refine["own"] = parameters_yaml(layer.config.space.dimensions());
+      }
+      out[layer.refine->seam ? "seam" : "refine"] = refine;
     } else if (!layer.reopen.empty()) {
       YAML::Node reopen(YAML::NodeType::Sequence);
       for (const LayerReopen& r : layer.reopen) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/config_node.hpp"
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "tasks/reopened_task.hpp"
@@ -25,6 +26,15 @@ LearnConfig with_inputs(const Layer& layer,
   }
   if (layer.reopen.empty()) return c;
   std::vector<Dimension> joint = c.space.dimensions();
+  // A seam's own parameters start from the held upper policy's learned values.
+  if (layer.refine && !joint.empty()) {
+    const auto held = results.find(layer.refine->in);
+    if (held == results.end())
+      throw std::logic_error("with_inputs: no result for " + layer.refine->in);
+    const ConfigNode policy = ConfigNode::load_file(held->second.string()).at("policy");
+    for (Dimension& d : joint)
+      d.initial = std::clamp(policy.at(d.name).as_double(), d.lower, d.upper);
+  }
   YAML::Node reopen(YAML::NodeType::Map);
   for (const LayerReopen& r : layer.reopen) {
     const PolicySetting lower = read_policy_setting(c.task.at(r.setting), c.dir());

@@ -37,9 +37,14 @@ struct LayerReopen {
 // built as a layer that uses both, with the upper layer's task, `hold:` (tasks/reopened_task.hpp)
 // the upper result and `reopen` the named lower parameters: its space is those parameters only.
 // The result it hands the layers that use it is the refined lower result (parts/<layer>.yaml).
+// `seam: {layer: LOWER, in: UPPER, as: SETTING, parameters: [...], own: [...]}` joins two layers
+// learned apart (MacAlpine & Stone's combining of independently learned behaviours): LOWER is
+// handed to UPPER's task through SETTING, and only the named parameters where they meet are
+// learned, LOWER's and (`own`, the layer's space) UPPER's, every other one held.
 struct LayerRefine {
   std::string layer;  // the lower layer whose parameters are re-optimised
   std::string in;     // the upper layer whose task and held policy are the context
+  bool seam = false;
 };
 
 // The task setting through which a refine layer is handed the upper layer's result to hold.

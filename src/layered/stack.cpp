@@ -349,6 +349,12 @@ std::string describe(const Layer& l, std::size_t k, std::size_t n) {
   if (l.refine) {
     std::vector<std::string> names;
     for (const Dimension& d : l.reopen.at(0).parameters) names.push_back(d.name);
+    if (l.refine->seam) {
+      return s + ", joining layer '" + l.refine->layer + "' to layer '" + l.refine->in +
+             "''s task at the seam: learning {" + join(names, ", ") + "} of '" + l.refine->layer +
+             "' and {" + join(l.config.space.names(), ", ") + "} of '" + l.refine->in +
+             "', the rest held";
+    }
     return s + ", refining {" + join(names, ", ") + "} of layer '" + l.refine->layer +
            "' in layer '" + l.refine->in + "''s task, its policy held";
   }

@@ -1,5 +1,6 @@
 #include "tasks/reopened_task.hpp"
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -43,11 +44,84 @@ struct InnerRecipe {
   }
 };
 
+// How a joint policy gives the inner task its own policy. Without `hold:` the task's own
+// parameters are the space's dimensions that are not re-opened, in the space's order. With
+// `hold: POLICY` (a file or the policy inline) they are the held policy's, in its order, each at
+// its held value (a dimension pinned there, lower = initial = upper) except those the space also
+// has, which are learned: previous learned layer refinement when the space has none of them, the
+// seam of two independently learned layers when it has some.
+struct OwnLayout {
+  ParameterSpace space;  // the inner task's own space
+  Policy base;           // its policy before the learned values are put in
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> slots;  // (own position, joint index)
+  bool held = false;
+
+  Policy own(const Policy& joint) const {
+    Policy p = base;
+    for (const auto& [at, from] : slots) p[at] = joint[from];
+    return p;
+  }
+};
+
+OwnLayout own_layout(const ConfigNode& node, const ParameterSpace& space,
+                     const std::set<std::size_t>& reopened, const std::filesystem::path& dir) {
+  std::vector<std::size_t> learned;
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    if (!reopened.contains(i)) learned.push_back(i);
+  }
+  OwnLayout layout;
+  const auto hold = node.get("hold");
+  if (!hold) {
+    if (learned.empty()) {
+      node.at("reopen").fail(
+          "at least one parameter of the task's own in the space beside the re-opened ones "
+          "(or `hold:` a policy of them, to learn only the re-opened ones)",
+          "a space of re-opened parameters only");
+    }
+    std::vector<Dimension> dims;
+    for (std::size_t k = 0; k < learned.size(); ++k) {
+      dims.push_back(space[learned[k]]);
+      layout.slots.emplace_back(static_cast<Eigen::Index>(k),
+                                static_cast<Eigen::Index>(learned[k]));
+    }
+    layout.space = ParameterSpace(std::move(dims));
+    layout.base = Policy::Zero(static_cast<Eigen::Index>(learned.size()));
+    return layout;
+  }
+  const PolicySetting held = read_policy_setting(*hold, dir);
+  const std::vector<std::string> keys = held.policy.keys();
+  if (keys.empty()) hold->fail("a policy {parameter: value, ...} of the task's own parameters");
+  for (std::size_t i : learned) {
+    if (std::find(keys.begin(), keys.end(), space[i].name) == keys.end()) {
+      hold->fail("a held policy with every own parameter the space learns: one of {" +
+                     join(keys, ", ") + "} (" + (held.file.empty() ? "inline" : held.file) + ")",
+                 "a space with '" + space[i].name + "'");
+    }
+  }
+  std::vector<Dimension> dims;
+  std::vector<double> values;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const double v = held.policy.at(keys[k]).as_double();
+    const auto in_space = space.index_of(keys[k]);
+    if (in_space && !reopened.contains(*in_space)) {
+      dims.push_back(space[*in_space]);
+      layout.slots.emplace_back(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(*in_space));
+    } else {
+      dims.push_back({keys[k], "", v, 1.0, v, v});
+    }
+    values.push_back(v);
+  }
+  layout.space = ParameterSpace(std::move(dims));
+  layout.base = Eigen::Map<const Policy>(values.data(), static_cast<Eigen::Index>(values.size()));
+  layout.held = true;
+  return layout;
+}
+
 class ReopenedWorker final : public Worker {
  public:
   ReopenedWorker(InnerRecipe recipe, const std::vector<ReopenedParameter>& reopened,
-                 const std::vector<std::size_t>& own_index, const Policy& held)
-      : recipe_(std::move(recipe)), reopened_(reopened), own_index_(own_index), held_(held) {}
+                 const OwnLayout& own)
+      : recipe_(std::move(recipe)), reopened_(reopened), own_(own) {}
 
   std::vector<TrialOutcome> evaluate(const Policy& policy, int trials, const Seed& seed,
                                      const TrialCallback& on_trial) override {
@@ -63,19 +137,13 @@ class ReopenedWorker final : public Worker {
       worker_ = task_->make_worker();
       values_ = values;
     }
-    if (held_.size() > 0) return worker_->evaluate(held_, trials, seed, on_trial);
-    Policy own(static_cast<Eigen::Index>(own_index_.size()));
-    for (std::size_t i = 0; i < own_index_.size(); ++i) {
-      own[static_cast<Eigen::Index>(i)] = policy[static_cast<Eigen::Index>(own_index_[i])];
-    }
-    return worker_->evaluate(own, trials, seed, on_trial);
+    return worker_->evaluate(own_.own(policy), trials, seed, on_trial);
   }
 
  private:
   InnerRecipe recipe_;
   std::vector<ReopenedParameter> reopened_;
-  std::vector<std::size_t> own_index_;
-  Policy held_;  // with `hold:`, the task's own parameters, the same in every trial
+  OwnLayout own_;
   std::vector<double> values_;
   std::unique_ptr<Task> task_;
   std::unique_ptr<Worker> worker_;
@@ -84,12 +152,11 @@ class ReopenedWorker final : public Worker {
 class ReopenedTask final : public Task {
  public:
   ReopenedTask(InnerRecipe recipe, ParameterSpace space, std::vector<ReopenedParameter> reopened,
-               std::vector<std::size_t> own_index, Policy held, std::unique_ptr<Task> prototype)
+               OwnLayout own, std::unique_ptr<Task> prototype)
       : recipe_(std::move(recipe)),
         space_(std::move(space)),
         reopened_(std::move(reopened)),
-        own_index_(std::move(own_index)),
-        held_(std::move(held)),
+        own_(std::move(own)),
         prototype_(std::move(prototype)) {}
 
   std::string name() const override { return prototype_->name(); }
@@ -97,7 +164,7 @@ class ReopenedTask final : public Task {
   std::string score_unit() const override { return prototype_->score_unit(); }
   std::unique_ptr<Worker> make_worker() const override {
     const std::lock_guard<std::mutex> guard(copy_lock_);
-    return std::make_unique<ReopenedWorker>(recipe_.copy(), reopened_, own_index_, held_);
+    return std::make_unique<ReopenedWorker>(recipe_.copy(), reopened_, own_);
   }
   double aggregate(std::span<const TrialOutcome> trials) const override {
     return prototype_->aggregate(trials);
@@ -110,37 +177,10 @@ class ReopenedTask final : public Task {
   InnerRecipe recipe_;
   ParameterSpace space_;
   std::vector<ReopenedParameter> reopened_;
-  std::vector<std::size_t> own_index_;
-  Policy held_;
+  OwnLayout own_;
   std::unique_ptr<Task> prototype_;  // the inner task at the space's initial policy
   mutable std::mutex copy_lock_;     // make_worker may be called from several threads
 };
-
-// `hold: FILE` (or the policy inline): the task's own parameters held at a learned policy's values
-// while the layer learns only re-opened ones (previous learned layer refinement). Each becomes a
-// dimension of the inner task's own space pinned at its value (lower = initial = upper), in the
-// policy's order.
-struct Held {
-  ParameterSpace space;
-  Policy values;
-  std::string file;
-};
-std::optional<Held> read_held(const ConfigNode& node, const std::filesystem::path& config_dir) {
-  const auto hold = node.get("hold");
-  if (!hold) return std::nullopt;
-  const PolicySetting held = read_policy_setting(*hold, config_dir);
-  std::vector<Dimension> dims;
-  std::vector<double> values;
-  for (const std::string& name : held.policy.keys()) {
-    const double v = held.policy.at(name).as_double();
-    dims.push_back({name, "", v, 1.0, v, v});
-    values.push_back(v);
-  }
-  if (dims.empty()) hold->fail("a policy {parameter: value, ...} of the task's own parameters");
-  return Held{ParameterSpace(std::move(dims)),
-              Eigen::Map<const Policy>(values.data(), static_cast<Eigen::Index>(values.size())),
-              held.file};
-}
 
 }  // namespace
 
@@ -200,25 +240,8 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
       reopened.push_back({setting, parameter, *index});
     }
   }
-  std::vector<Dimension> own;
-  std::vector<std::size_t> own_index;
-  for (std::size_t i = 0; i < space.size(); ++i) {
-    if (taken.contains(i)) continue;
-    own.push_back(space[i]);
-    own_index.push_back(i);
-  }
-  const std::optional<Held> held = read_held(node, config_dir);
-  if (held && !own.empty()) {
-    node.at("hold").fail("a space of re-opened parameters only (hold: fixes the task's own)",
-                         "a space with '" + own.front().name + "' too");
-  }
-  if (!held && own.empty()) {
-    reopen.fail(
-        "at least one parameter of the task's own in the space beside the re-opened ones "
-        "(or `hold:` a policy of them, to refine only the re-opened ones)",
-        "a space of re-opened parameters only");
-  }
-  recipe.own = held ? held->space : ParameterSpace(std::move(own));
+  OwnLayout own = own_layout(node, space, taken, config_dir);
+  recipe.own = own.space;
   inner_yaml.remove("hold");
   // Built at the initial policy and at both corners of the re-opened bounds: a lower policy the
   // inner task refuses is refused here, not in a trial.
@@ -231,8 +254,7 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
   at([](const Dimension& d) { return d.upper; });
   std::unique_ptr<Task> prototype = at([](const Dimension& d) { return d.initial; });
   return std::make_unique<ReopenedTask>(std::move(recipe), space, std::move(reopened),
-                                        std::move(own_index), held ? held->values : Policy(),
-                                        std::move(prototype));
+                                        std::move(own), std::move(prototype));
 }
 
 ReopenedSplit split_reopened_policy(const ConfigNode& node, const ParameterSpace& space,
@@ -257,20 +279,9 @@ ReopenedSplit split_reopened_policy(const ConfigNode& node, const ParameterSpace
     }
     split.lowers.push_back(std::move(part));
   }
-  std::vector<Dimension> own;
-  std::vector<double> values;
-  for (std::size_t i = 0; i < space.size(); ++i) {
-    if (taken.contains(i)) continue;
-    own.push_back(space[i]);
-    values.push_back(joint[static_cast<Eigen::Index>(i)]);
-  }
-  if (std::optional<Held> held = read_held(node, config_dir)) {
-    split.own_space = std::move(held->space);
-    split.own = std::move(held->values);
-    return split;
-  }
-  split.own_space = ParameterSpace(std::move(own));
-  split.own = Eigen::Map<const Policy>(values.data(), static_cast<Eigen::Index>(values.size()));
+  const OwnLayout own = own_layout(node, space, taken, config_dir);
+  split.own_space = own.space;
+  split.own = own.own(joint);
   return split;
 }
 

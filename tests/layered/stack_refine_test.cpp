@@ -130,19 +130,17 @@ TEST_F(StackRefine, RefusesBadRefinementsBeforeAnyWork) {
   // Its task and space are the layers' it names.
   std::string with_task = kRefineLayer;
   with_task.insert(with_task.find("    learner"), "    task: {name: noisy_quadratic}\n");
-  EXPECT_NE(
-      error_of(testing::two_layer_experiment() + with_task).find("no 'task' in a refine layer"),
-      std::string::npos);
+  EXPECT_NE(error_of(testing::two_layer_experiment() + with_task)
+                .find("no 'task' in a refine or seam layer"),
+            std::string::npos);
   // The upper layer must hold a policy of its own parameters alone.
   std::string reopening = testing::reopening_experiment() + kRefineLayer;
   EXPECT_NE(error_of(reopening).find("a layer that learns its own parameters only"),
             std::string::npos);
-  // One refinement per lower parameter.
+  // Two refinements of one parameter are two results, each in its own layer's parts.
   std::string twice = kRefineLayer;
   twice.replace(twice.find("base_refined"), 12, "second_refine");
-  EXPECT_NE(error_of(refining_experiment() + twice).find("refined by layer 'base_refined' too"),
-            std::string::npos)
-      << error_of(refining_experiment() + twice);
+  EXPECT_EQ(error_of(refining_experiment() + twice), "(no error)");
 }
 
 // A changed upper layer makes the refinement (which holds its policy) and every layer above it
@@ -194,6 +192,79 @@ TEST_F(StackRefine, OnTheOverlappingBenchmarkRefinementReachesItsKnownCeiling) {
   const double relearned = value(again.at("x").as_double(), again.at("y").as_double(),
                                  refined.at("a").as_double(), refined.at("b").as_double());
   EXPECT_GT(relearned, refinement);
+
+  // The seam: top_alone learned on (a, b) = (0, 0), joined with the bottom layer by learning
+  // only a and x; with b and y held its best is -((y - b)^2 + b^2), at a = 0, x = 1. Handing
+  // top_alone the bottom layer without learning the seam is far worse.
+  const ConfigNode alone = policy(out / "layers/top_alone/result.yaml");
+  const ConfigNode joined = policy(out / "layers/joined/parts/joined.yaml");
+  const ConfigNode joined_bottom = policy(out / "layers/joined/parts/bottom.yaml");
+  const double b = bottom.at("b").as_double(), y_held = alone.at("y").as_double();
+  EXPECT_EQ(joined.at("y").as_double(), y_held);
+  EXPECT_EQ(joined_bottom.at("b").as_double(), b);
+  const double plugged = value(alone.at("x").as_double(), y_held, bottom.at("a").as_double(), b);
+  const double seam =
+      value(joined.at("x").as_double(), y_held, joined_bottom.at("a").as_double(), b);
+  const double seam_ceiling = -((y_held - b) * (y_held - b) + b * b);
+  EXPECT_LE(seam, seam_ceiling + 1e-12);
+  EXPECT_GT(seam, seam_ceiling - 1.5);
+  EXPECT_GT(seam, plugged + 5.0);
+}
+
+// A seam layer's own learned parameters start from the held layer's learned values and end in
+// its part with the held ones; the saved experiment gives the same run.
+TEST_F(StackRefine, ASeamLearnsTheNamedParametersOfBothLayersAndHoldsTheRest) {
+  std::string e = testing::two_layer_experiment();
+  // The upper layer learned apart, on a fixed lower policy.
+  e.replace(e.find("    uses: [base]\n"), 17, "");
+  e.replace(e.find("task: {name: shifted_quadratic,"), 31,
+            "task: {name: shifted_quadratic, lower: {a: 0, b: 0},");
+  e += R"(  - name: joined
+    seam: {layer: base, in: top, parameters: [b], own: [{name: x, increment: 0.25}]}
+    learner: {name: policy_gradient, policies_per_iteration: 8, include_base: true}
+    trials_per_policy: 2
+    budget: {iterations: 6}
+    final_trials: 20
+)";
+  const std::string progress = run(e, "out");
+  EXPECT_NE(progress.find("joining layer 'base' to layer 'top''s task at the seam: learning {b} of "
+                          "'base' and {x} of 'top', the rest held"),
+            std::string::npos)
+      << progress;
+  const fs::path layer = dir_ / "out/layers/joined";
+  const ConfigNode top = policy(dir_ / "out/layers/top/result.yaml");
+  const ConfigNode base = policy(dir_ / "out/layers/base/result.yaml");
+  const ConfigNode config = ConfigNode::load_file((layer / "config.yaml").string());
+  const auto space = config.at("space").items();
+  ASSERT_EQ(space.size(), 2u);
+  EXPECT_EQ(space[0].at("name").as_string(), "x");
+  EXPECT_EQ(space[0].at("initial").as_double(), top.at("x").as_double());
+  EXPECT_EQ(space[0].at("increment").as_double(), 0.25);
+  EXPECT_EQ(space[1].at("name").as_string(), "lower.b");
+  EXPECT_EQ(space[1].at("initial").as_double(), base.at("b").as_double());
+  // The base result replaces the lower policy top was learned on.
+  EXPECT_EQ(fs::path(config.at("task").at("lower").as_string()),
+            dir_ / "out/layers/base/result.yaml");
+  const ConfigNode joint = policy(layer / "result.yaml");
+  const ConfigNode own = policy(layer / "parts/joined.yaml");
+  EXPECT_EQ(own.at("x").as_double(), joint.at("x").as_double());
+  EXPECT_EQ(own.at("y").as_double(), top.at("y").as_double());
+  const ConfigNode lower = policy(layer / "parts/base.yaml");
+  EXPECT_EQ(lower.at("a").as_double(), base.at("a").as_double());
+  EXPECT_EQ(lower.at("b").as_double(), joint.at("lower.b").as_double());
+  const std::string saved = read(dir_ / "out/experiment.yaml");
+  run(saved, "again");
+  for (const char* f : {"result.yaml", "parts/base.yaml", "parts/joined.yaml"}) {
+    EXPECT_EQ(read(dir_ / "again/layers/joined" / f), read(layer / f)) << f;
+  }
+  // Refused: an own parameter the held layer lacks, a setting its task does not take.
+  std::string bad = e;
+  bad.replace(bad.find("own: [{name: x, increment: 0.25}]"), 33, "own: [z]");
+  EXPECT_NE(error_of(bad).find("a parameter of layer 'top' {x, y}"), std::string::npos)
+      << error_of(bad);
+  bad = e;
+  bad.replace(bad.find("parameters: [b],"), 16, "as: gait, parameters: [b],");
+  EXPECT_NE(error_of(bad).find("one of {lower}"), std::string::npos) << error_of(bad);
 }
 
 }  // namespace

@@ -148,16 +148,26 @@ TEST_F(ReopenedTaskTest, AHeldPolicysTrialIsTheInnerTasksTrialOnThatPolicy) {
   ASSERT_EQ(split.lowers.size(), 1u);
   EXPECT_EQ(split.lowers[0].policy,
             (std::vector<std::pair<std::string, double>>{{"a", 1.0}, {"b", -4.0}}));
-  // With hold:, the space holds the re-opened parameters only; a hold that is no policy is
-  // refused naming the key.
+  // A space may also learn some of the held parameters (the seam of two independently learned
+  // layers): (x, a) = (2, 1) runs the inner task at (2, -1.5), the held y, on the lower (1, -4).
+  const ParameterSpace seam({{"x", "mm", 3, 1, -10, 10}, {"lower.a", "mm", 2.5, 0.5, -6, 6}});
+  const auto joined = task(
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+      "noise_sd: 0.5, reopen: {lower: [a]}, hold: upper.yaml}",
+      seam);
+  EXPECT_EQ(joined->make_worker()->evaluate(Eigen::Vector2d(2, 1), 5, Seed(4), nullptr),
+            inner->make_worker()->evaluate(Eigen::Vector2d(2, -1.5), 5, Seed(4), nullptr));
+  // What the space learns must be a held parameter or a re-opened one.
   const std::string base =
       "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
       "reopen: {lower: [a]}, ";
-  EXPECT_NE(error_of(base + "hold: upper.yaml}")
-                .find("key 'hold': expected a space of "
-                      "re-opened parameters only"),
+  const std::string error =
+      error_of(base + "hold: upper.yaml}",
+               ParameterSpace({{"z", "mm", 0, 1, -10, 10}, {"lower.a", "mm", 2.5, 0.5, -6, 6}}));
+  EXPECT_NE(error.find("key 'hold': expected a held policy with every own parameter the space "
+                       "learns: one of {x, y}"),
             std::string::npos)
-      << error_of(base + "hold: upper.yaml}");
+      << error;
   EXPECT_NE(error_of(base + "hold: missing.yaml}", lower_only).find("hold"), std::string::npos);
 }
 
