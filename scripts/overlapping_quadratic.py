@@ -9,7 +9,9 @@ The upper task's noise-free value at (x, y) on the lower policy (a, b) is
 layer `top` is evaluated with the bottom layer's frozen (a, b), `top_reopened` with the (a, b) it
 learned (its lower.a, lower.b), `bottom_refined` at top's (x, y) with the (a, b) it refined (whose
 best is -((x - 1)^2 + y^2) / 2, printed as its ceiling), `top_on_refined` with the refined
-(a, b). Prints a Markdown table, one row per run, and the trials each form's layers used.
+(a, b); `joined` (the seam) with its own x and refined a, top_alone's held y and the bottom
+layer's b (whose best is -((y - b)^2 + b^2)), beside top_alone simply handed the bottom layer.
+Prints a Markdown table, one row per run, and the trials each form's layers used.
 """
 import sys
 
@@ -27,12 +29,14 @@ def value(x, y, a, b):
 
 def main(dirs):
     print("| run | bottom (a, b) | sequential `top` | re-opened `top_reopened` (its a, b) "
-          "| refined `bottom_refined` (a, b; ceiling) | `top_on_refined` |")
-    print("|---|---|---|---|---|---|")
+          "| refined `bottom_refined` (a, b; ceiling) | `top_on_refined` "
+          "| `top_alone` handed bottom | seam `joined` (ceiling) |")
+    print("|---|---|---|---|---|---|---|---|")
     trials = {}
     for d in dirs:
         r = {n: load(f"{d}/layers/{n}/result.yaml")
-             for n in ("bottom", "top", "top_reopened", "bottom_refined", "top_on_refined")}
+             for n in ("bottom", "top", "top_reopened", "bottom_refined", "top_on_refined",
+                       "top_alone", "joined")}
         for n, res in r.items():
             trials[n] = res["trials"]
         bottom, top, reopened = r["bottom"]["policy"], r["top"]["policy"], r["top_reopened"]["policy"]
@@ -43,9 +47,16 @@ def main(dirs):
         ref = value(top["x"], top["y"], refined["a"], refined["b"])
         ceiling = -((top["x"] - 1) ** 2 + top["y"] ** 2) / 2
         rel = value(again["x"], again["y"], refined["a"], refined["b"])
+        alone = r["top_alone"]["policy"]
+        joined = load(f"{d}/layers/joined/parts/joined.yaml")["policy"]
+        joined_bottom = load(f"{d}/layers/joined/parts/bottom.yaml")["policy"]
+        plugged = value(alone["x"], alone["y"], bottom["a"], bottom["b"])
+        seam = value(joined["x"], joined["y"], joined_bottom["a"], joined_bottom["b"])
+        seam_ceiling = -((alone["y"] - bottom["b"]) ** 2 + bottom["b"] ** 2)
         print(f"| {d} | ({bottom['a']:.2f}, {bottom['b']:.2f}) | {seq:.3f} | {ovl:.3f} "
               f"({reopened['lower.a']:.2f}, {reopened['lower.b']:.2f}) | {ref:.3f} "
-              f"({refined['a']:.2f}, {refined['b']:.2f}; {ceiling:.3f}) | {rel:.3f} |")
+              f"({refined['a']:.2f}, {refined['b']:.2f}; {ceiling:.3f}) | {rel:.3f} "
+              f"| {plugged:.3f} | {seam:.3f} ({seam_ceiling:.3f}) |")
     print()
     print("trials per layer (final evaluations included): " +
           ", ".join(f"{n} {t}" for n, t in trials.items()))
