@@ -92,7 +92,11 @@ Vec3mm leg_fk(Leg leg, const LegAngles& a) {
   return {g.j1.x + v.x, g.j1.y + v.y, g.j1.z + v.z};
 }
 
-IkResult leg_ik(Leg leg, const Vec3mm& foot_mm, bool with_message) {
+namespace {
+
+// leg_ik, or with `first_ok` the first solution within the limits found (status ok, angles not
+// the preferred ones): leg_reachable.
+IkResult solve_leg(Leg leg, const Vec3mm& foot_mm, bool with_message, bool first_ok) {
   const LegGeometry& g = leg_geometry(leg);
   // The message is written only for a target that is refused: the walk engine's bisection asks
   // for many unreachable points per frame and reads only the status.
@@ -154,8 +158,10 @@ IkResult leg_ik(Leg leg, const Vec3mm& foot_mm, bool with_message) {
       const LegAngles a{rot, elev, knee};
       if (within_limits(leg_joint(leg, 0), rot, 1e-7) &&
           within_limits(leg_joint(leg, 1), elev, 1e-7) &&
-          within_limits(leg_joint(leg, 2), knee, 1e-7))
+          within_limits(leg_joint(leg, 2), knee, 1e-7)) {
+        if (first_ok) return {IkStatus::ok, a, ""};
         ok[n_ok++] = {a, (sign_k > 0 ? 0.0 : 1000.0) + std::abs(elev)};
+      }
     }
   }
   if (lateral_failed) {
@@ -171,6 +177,16 @@ IkResult leg_ik(Leg leg, const Vec3mm& foot_mm, bool with_message) {
       std::min_element(ok.begin(), ok.begin() + static_cast<std::ptrdiff_t>(n_ok),
                        [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
   return {IkStatus::ok, best->a, ""};
+}
+
+}  // namespace
+
+IkResult leg_ik(Leg leg, const Vec3mm& foot_mm, bool with_message) {
+  return solve_leg(leg, foot_mm, with_message, false);
+}
+
+bool leg_reachable(Leg leg, const Vec3mm& foot_mm) {
+  return solve_leg(leg, foot_mm, false, true).ok();
 }
 
 }  // namespace laylearn

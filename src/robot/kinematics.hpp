@@ -47,4 +47,9 @@ struct IkResult {
 // status, many times a frame).
 IkResult leg_ik(Leg leg, const Vec3mm& foot_mm, bool with_message = true);
 
+// leg_ik(leg, foot_mm).ok(), decided by the same arithmetic but stopping at the first solution
+// within the joint limits instead of ranking them all: the walk engine's bisection toward the
+// reachable edge asks only this, many times a frame.
+bool leg_reachable(Leg leg, const Vec3mm& foot_mm);
+
 }  // namespace laylearn

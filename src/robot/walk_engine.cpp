@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "robot/robot.hpp"
@@ -51,20 +52,22 @@ LegAngles WalkEngine::solve(Leg leg, const Eigen::Vector3d& target_mm) {
   IkResult r = leg_ik(leg, vec(target_mm), false);
   if (r.ok()) return r.angles;
   // Outside the reach: take the farthest reachable point on the way from the leg's home
-  // (reachable) toward the target, found by bisection, and count it.
+  // (reachable) toward the target, found by bisection, and count it. The bisection asks only
+  // whether each point is reachable; the angles are solved once, at the last reachable point.
   const Eigen::Vector3d home = home_mm_[index(leg)];
   double lo = 0.0, hi = 1.0;
-  LegAngles best = home_angles_[index(leg)];
+  std::optional<Vec3mm> edge;
   for (int i = 0; i < 24; ++i) {
     const double mid = 0.5 * (lo + hi);
-    IkResult m = leg_ik(leg, vec(home + mid * (target_mm - home)), false);
-    if (m.ok()) {
+    const Vec3mm p = vec(home + mid * (target_mm - home));
+    if (leg_reachable(leg, p)) {
       lo = mid;
-      best = m.angles;
+      edge = p;
     } else {
       hi = mid;
     }
   }
+  const LegAngles best = edge ? leg_ik(leg, *edge, false).angles : home_angles_[index(leg)];
   ++report_.clamped_targets;
   report_.worst_clamp_mm = std::max(report_.worst_clamp_mm, (1.0 - lo) * (target_mm - home).norm());
   return best;

@@ -200,5 +200,30 @@ TEST(LegKinematics, UnreachableTargetsAreRefusedWithAReason) {
   }
 }
 
+// The walk engine's bisection asks leg_reachable at every step and solves the angles once, at the
+// last reachable point: the same points and the same angles as asking leg_ik each time, provided
+// leg_reachable decides exactly as leg_ik does. Checked on a grid through each leg's whole reach
+// and past it (too far, too close, too far to the side, joint limits).
+TEST(LegKinematics, ReachableIsExactlyWhetherTheIkSucceeds) {
+  std::size_t reachable = 0, refused = 0;
+  for (Leg leg : kLegs) {
+    const LegGeometry& g = leg_geometry(leg);
+    for (double dx = -160; dx <= 160; dx += 4.1) {
+      for (double dy = -100; dy <= 100; dy += 5.3) {
+        for (double dz = -170; dz <= 140; dz += 3.7) {
+          const Vec3mm p{g.j1.x + dx, g.j1.y + dy, g.j1.z + dz};
+          const bool ok = leg_ik(leg, p, false).ok();
+          ASSERT_EQ(leg_reachable(leg, p), ok)
+              << leg_name(leg) << " " << p.x << " " << p.y << " " << p.z;
+          ++(ok ? reachable : refused);
+        }
+      }
+    }
+  }
+  // Both kinds are well represented (the grid spans the reach boundary).
+  EXPECT_GT(reachable, 10000u);
+  EXPECT_GT(refused, 10000u);
+}
+
 }  // namespace
 }  // namespace laylearn
