@@ -10,7 +10,10 @@
 # the upper task again on the refined bottom. `top_alone` learns the upper task apart, on a lower
 # policy fixed at (0, 0), and `joined` joins it with the bottom layer at the seam (combining
 # independently learned behaviours): only a and x are learned, b and y held, so it can reach
-# -((y - b)^2 + b^2) and no more. About three seconds on 2 cores.
+# -((y - b)^2 + b^2) and no more. `top_concurrent` learns a and b from the bottom layer's initial
+# policy together with x and y, each candidate scored in the upper task plus (weight 1) one trial
+# of the bottom layer's own task per trial: its best is -6.5, at (a, b) = (1.5, -1) and
+# (x, y) = (2.5, -1), the balance of the two tasks. About three seconds on 2 cores.
 #   laylearn run configs/overlapping-quadratic.yaml --out runs/overlapping-quadratic
 seed: 1
 robots: 2
@@ -80,4 +83,16 @@ layers:
     learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
     trials_per_policy: 3
     budget: {iterations: 15}
+    final_trials: 30
+  - name: top_concurrent
+    uses: [bottom]
+    concurrent: {layer: bottom, every: 1, weight: 1, from: initial}
+    task: {name: shifted_quadratic, offset: {x: 1}, shift: {x: a, y: b}, prefer: {a: 0, b: 0},
+           noise_sd: 1}
+    space:
+      - {name: x, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+      - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
+    learner: {name: policy_gradient, policies_per_iteration: 8, step_size: 2, include_base: true}
+    trials_per_policy: 3
+    budget: {iterations: 30}
     final_trials: 30

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -22,10 +23,19 @@ namespace laylearn {
 namespace fs = std::filesystem;
 namespace {
 
-const std::vector<std::string> kLayerKeys = {
-    "name",   "uses",        "reopen",     "refine",  "seam",
-    "task",   "space",       "space_file", "learner", "trials_per_policy",
-    "budget", "final_trials"};
+const std::vector<std::string> kLayerKeys = {"name",
+                                             "uses",
+                                             "reopen",
+                                             "refine",
+                                             "seam",
+                                             "concurrent",
+                                             "task",
+                                             "space",
+                                             "space_file",
+                                             "learner",
+                                             "trials_per_policy",
+                                             "budget",
+                                             "final_trials"};
 
 // A refine layer's task and space come from the layers it names: it gives only how to learn.
 const std::vector<std::string> kRefineLayerKeys = {
@@ -176,11 +186,11 @@ void read_refine(const ConfigNode& item, std::size_t i, std::vector<Layer>& laye
   const std::size_t up =
       find(item.at("in"), "the layer whose task and learned policy are the context");
   const Layer& upper = layers[up];
-  for (const char* form : {"refine", "seam", "reopen"}) {
+  for (const char* form : {"refine", "seam", "reopen", "concurrent"}) {
     if (nodes[up].has(form)) {
       item.at("in").fail(
-          "a layer that learns its own parameters only (no refine:, seam: or "
-          "reopen:)",
+          "a layer that learns its own parameters only (no refine:, seam:, reopen: or "
+          "concurrent:)",
           "layer '" + upper.name + "', which has " + form + ":");
     }
   }
@@ -237,6 +247,63 @@ void read_refine(const ConfigNode& item, std::size_t i, std::vector<Layer>& laye
     layer.config.space = ParameterSpace(std::move(dims));
   }
   layer.reopen.push_back(read_reopen(item, layer, layers[low], taken, true));
+}
+
+// `concurrent: {layer: LOWER, parameters: [...], every: N, weight: W, from: learned|initial}`:
+// LOWER is a bottom layer this layer uses; its named parameters (all of them by default) are
+// re-opened by read_reopen's rules, and its task node is kept to score the candidates in.
+void read_concurrent(const ConfigNode& item, Layer& layer, const std::vector<Layer>& layers,
+                     const std::map<std::string, std::size_t>& index,
+                     std::map<std::string, std::string>& taken) {
+  item.expect_map();
+  item.check_keys({"layer", "parameters", "every", "weight", "from"});
+  const ConfigNode name = item.at("layer");
+  std::string setting;
+  for (const LayerUse& u : layer.uses) {
+    if (u.layer == name.as_string()) setting = u.setting;
+  }
+  if (setting.empty()) {
+    name.fail("a layer this layer uses (it learns that layer's parameters with its own)",
+              quote_input(name.as_string()));
+  }
+  const Layer& lower = layers[index.at(name.as_string())];
+  if (!lower.uses.empty() || lower.refine) {
+    name.fail("a bottom layer (its own task scores the candidates here, without inputs)",
+              "layer '" + lower.name + "', which uses other layers");
+  }
+  LayerReopen r;
+  if (item.has("parameters")) {
+    r = read_reopen(item, layer, lower, taken);
+  } else {
+    r.layer = lower.name;
+    r.setting = setting;
+    for (const Dimension& d : lower.config.space.dimensions()) {
+      const std::string key = lower.name + "." + d.name;
+      if (const auto it = taken.find(key); it != taken.end()) {
+        name.fail("a layer none of whose parameters another layer re-opens",
+                  "'" + d.name + "', re-opened by layer '" + it->second + "' too");
+      }
+      if (layer.config.space.index_of(reopened_dimension(setting, d.name))) {
+        name.fail("a layer whose parameters' places in the joint policy are not the layer's own",
+                  "a space that has '" + reopened_dimension(setting, d.name) + "'");
+      }
+      taken[key] = layer.name;
+      r.parameters.push_back(d);
+    }
+  }
+  LayerConcurrent c{1, 0, false, lower.config.task.clone(), lower.config.space};
+  const std::int64_t every = item.at("every").as_int();
+  if (every < 1 || every > 1000000) item.at("every").fail("a whole number from 1 to 1000000");
+  c.every = static_cast<int>(every);
+  c.weight = item.at("weight").as_double();
+  if (!std::isfinite(c.weight) || c.weight < 0) item.at("weight").fail("a number >= 0");
+  if (const auto from = item.get("from")) {
+    const std::string f = from->as_string();
+    if (f != "learned" && f != "initial") from->fail("learned or initial", quote_input(f));
+    c.from_initial = f == "initial";
+  }
+  layer.concurrent = std::move(c);
+  layer.reopen.push_back(std::move(r));
 }
 
 // Kahn's algorithm taking the earliest-listed ready layer first; what is left is on a cycle.
@@ -349,7 +416,7 @@ Experiment read_experiment(const fs::path& file) {
       node.at("seam").fail("refine: or seam:, not both");
     }
     if (refine) {
-      for (const char* key : {"task", "space", "space_file", "uses", "reopen"}) {
+      for (const char* key : {"task", "space", "space_file", "uses", "reopen", "concurrent"}) {
         if (node.has(key)) {
           node.at(key).fail(std::string("no '") + key +
                             "' in a refine or seam layer (it learns in the task of the layer its "
@@ -372,7 +439,7 @@ Experiment read_experiment(const fs::path& file) {
                        {},
                        1,
                        {}};
-    Layer layer{node.at("name").as_string(), std::move(config), {}, {}, std::nullopt};
+    Layer layer{node.at("name").as_string(), std::move(config), {}, {}, std::nullopt, std::nullopt};
     // Names become folder names (DIR/layers/<name>) and seed labels.
     if (!is_plain_folder_name(layer.name)) node.at("name").fail(kFolderNameRule);
     if (index.contains(layer.name)) {
@@ -446,10 +513,20 @@ Experiment read_experiment(const fs::path& file) {
       read_refine(*seam, i, layers, nodes, index, refined, true);
       continue;
     }
-    if (layers[i].config.task.has("reopen")) {
-      layers[i].config.task.at("reopen").fail(
-          "no task.reopen in a stack (the layer's `reopen:` key re-opens a lower layer's "
-          "parameters)");
+    for (const char* key : {"reopen", "concurrent", "hold"}) {
+      if (layers[i].config.task.has(key)) {
+        layers[i].config.task.at(key).fail(
+            std::string("no task.") + key +
+            " in a stack (the layer's `reopen:`, `concurrent:`, `refine:` and `seam:` keys say "
+            "how layers overlap)");
+      }
+    }
+    if (const auto concurrent = nodes[i].get("concurrent")) {
+      if (nodes[i].has("reopen")) concurrent->fail("reopen: or concurrent:, not both");
+      // Like a refinement, a concurrent layer writes its refined lower result as a part of its
+      // own, so it may learn parameters another layer re-opens; it names each once.
+      read_concurrent(*concurrent, layers[i], layers, index, refined);
+      continue;
     }
     const auto entries = nodes[i].get("reopen");
     if (!entries) continue;
@@ -524,6 +601,14 @@ YAML::Node check_experiment(const Experiment& e) {
         refine["own"] = parameters_yaml(layer.config.space.dimensions());
       }
       out[layer.refine->seam ? "seam" : "refine"] = refine;
+    } else if (layer.concurrent) {
+      YAML::Node concurrent(YAML::NodeType::Map);
+      concurrent["layer"] = layer.reopen.at(0).layer;
+      concurrent["parameters"] = parameters_yaml(layer.reopen.at(0).parameters);
+      concurrent["every"] = std::to_string(layer.concurrent->every);
+      concurrent["weight"] = fmt_num(layer.concurrent->weight);
+      concurrent["from"] = layer.concurrent->from_initial ? "initial" : "learned";
+      out["concurrent"] = concurrent;
     } else if (!layer.reopen.empty()) {
       YAML::Node reopen(YAML::NodeType::Sequence);
       for (const LayerReopen& r : layer.reopen) {
@@ -545,6 +630,8 @@ YAML::Node check_experiment(const Experiment& e) {
     }
     for (const LayerUse& u : layer.uses) out["task"].remove(u.setting);
     out["task"].remove("reopen");
+    out["task"].remove("concurrent");
+    out["task"].remove("hold");
     if (layer.refine) {  // its uses, task and space follow from the layers refine: names
       out.remove("uses");
       out.remove("task");

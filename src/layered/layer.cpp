@@ -42,7 +42,10 @@ LearnConfig with_inputs(const Layer& layer,
     for (const Dimension& d : r.parameters) {
       Dimension j = d;
       j.name = reopened_dimension(r.setting, d.name);
-      j.initial = std::clamp(lower.policy.at(d.name).as_double(), d.lower, d.upper);
+      // From the lower layer's learned value, or (concurrent, from: initial) its initial one.
+      const bool from_initial = layer.concurrent && layer.concurrent->from_initial;
+      j.initial = std::clamp(from_initial ? d.initial : lower.policy.at(d.name).as_double(),
+                             d.lower, d.upper);
       joint.push_back(j);
       names.push_back(d.name);
     }
@@ -50,6 +53,28 @@ LearnConfig with_inputs(const Layer& layer,
     reopen[r.setting] = names;
   }
   task["reopen"] = reopen;
+  if (layer.concurrent) {
+    YAML::Node entry(YAML::NodeType::Map);
+    entry["task"] = YAML::Clone(layer.concurrent->task.yaml());
+    YAML::Node space(YAML::NodeType::Sequence);
+    for (const Dimension& d : layer.concurrent->space.dimensions()) {
+      YAML::Node dim(YAML::NodeType::Map);
+      dim["name"] = d.name;
+      dim["unit"] = d.unit;
+      dim["initial"] = fmt_num(d.initial);
+      dim["increment"] = fmt_num(d.increment);
+      dim["lower"] = fmt_num(d.lower);
+      dim["upper"] = fmt_num(d.upper);
+      dim.SetStyle(YAML::EmitterStyle::Flow);
+      space.push_back(dim);
+    }
+    entry["space"] = space;
+    entry["every"] = std::to_string(layer.concurrent->every);
+    entry["weight"] = fmt_num(layer.concurrent->weight);
+    YAML::Node concurrent(YAML::NodeType::Map);
+    concurrent[layer.reopen.at(0).setting] = entry;
+    task["concurrent"] = concurrent;
+  }
   c.space = ParameterSpace(std::move(joint));
   return c;
 }

@@ -50,12 +50,27 @@ struct LayerRefine {
 // The task setting through which a refine layer is handed the upper layer's result to hold.
 inline constexpr const char* kHoldSetting = "hold";
 
+// `concurrent: {layer: gait, parameters: [...], every: N, weight: W, from: learned|initial}`:
+// the layer re-opens the named (by default all) parameters of a bottom layer it uses, as `reopen:`
+// does, and scores each candidate also in that layer's own task: one trial of it per N trials of
+// its own, its score the layer's own plus W times the lower task's (concurrent layered learning,
+// Whiteson & Stone 2003; tasks/reopened_task.hpp). `from: initial` starts the re-opened
+// parameters from the lower layer's initial policy instead of its learned one.
+struct LayerConcurrent {
+  int every = 1;
+  double weight = 0;
+  bool from_initial = false;
+  ConfigNode task;       // the lower layer's task node
+  ParameterSpace space;  // and its space
+};
+
 struct Layer {
   std::string name;
   LearnConfig config;  // seed and robots are the stack's; config.task holds no input settings
   std::vector<LayerUse> uses;
   std::vector<LayerReopen> reopen;
   std::optional<LayerRefine> refine;
+  std::optional<LayerConcurrent> concurrent;  // then reopen holds its one entry
 };
 
 // The layer's learn config with each used lower layer's result file written into its task

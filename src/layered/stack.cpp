@@ -363,6 +363,12 @@ std::string describe(const Layer& l, std::size_t k, std::size_t n) {
     for (const Dimension& d : r.parameters) names.push_back(d.name);
     s += ", re-opening {" + join(names, ", ") + "} of layer '" + r.layer + "'";
   }
+  if (l.concurrent) {
+    s += " from its " + std::string(l.concurrent->from_initial ? "initial" : "learned") +
+         " policy, concurrently: each candidate also scored in layer '" + l.reopen.at(0).layer +
+         "''s own task, one trial per " + std::to_string(l.concurrent->every) + ", with weight " +
+         fmt_num(l.concurrent->weight);
+  }
   return s;
 }
 

@@ -66,6 +66,7 @@ ojson report_json(const RunReport& run) {
                       {"outcomes", outcomes}};
     if (!l.reopened.empty()) layers[l.name]["reopened"] = l.reopened;
     if (!l.held.empty()) layers[l.name]["held"] = l.held;
+    if (!l.concurrent.empty()) layers[l.name]["concurrent"] = l.concurrent;
     for (const LayerReport::Refined& f : l.refined) {
       layers[l.name]["refined"][f.layer] = {{"score", f.score},
                                             {"score_unit", f.score_unit},

@@ -52,6 +52,11 @@ void layer_section(std::ostringstream& md, const LayerReport& l, std::size_t k,
        << " (the refined lower result and the layer's own part are in its parts/ folder in a "
           "stack)\n";
   }
+  if (!l.concurrent.empty()) {
+    md << "- concurrent: each candidate's lower policy also scored in that layer's own task ("
+       << markdown_text(join(l.concurrent, "; "))
+       << "); the score is the layer's own plus the weight times the lower task's\n";
+  }
   for (const LayerReport::Refined& f : l.refined) {
     md << "- layer " << markdown_text(f.layer) << " as this layer refined it: **"
        << num(f.score) << "** (" << markdown_text(f.score_unit) << ") over " << f.trials

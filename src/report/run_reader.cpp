@@ -78,6 +78,13 @@ LayerReport read_layer(const fs::path& layer_dir, const std::string& name,
         r.reopened.push_back(setting + "." + p.as_string());
       }
     }
+    if (const auto concurrent = config.at("task").get("concurrent")) {
+      for (const std::string& setting : concurrent->keys()) {
+        const ConfigNode c = concurrent->at(setting);
+        r.concurrent.push_back(setting + ": one trial per " + c.at("every").as_string() +
+                               ", weight " + c.at("weight").as_string());
+      }
+    }
     if (const auto hold = config.at("task").get("hold"); hold && hold->is_scalar()) {
       // In a stack, the upper result's place in the stack's folder (layers/<upper>/result.yaml).
       const fs::path held = hold->as_string();

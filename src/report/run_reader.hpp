@@ -53,6 +53,8 @@ struct LayerReport {
   // With task.hold (a refinement): the layer's own parameters were held at this policy file's
   // values and only the re-opened ones learned.
   std::string held;
+  // With task.concurrent: for each setting, "SETTING: one trial per N, weight W".
+  std::vector<std::string> concurrent;
   // In a stack, each lower layer's result as this layer refined it (parts/<lower>.yaml), measured
   // in the lower layer's task on the trials of its final evaluation, beside its own result's score.
   struct Refined {

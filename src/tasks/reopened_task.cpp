@@ -1,6 +1,7 @@
 #include "tasks/reopened_task.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -9,6 +10,7 @@
 
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
+#include "tasks/task_registry.hpp"
 
 namespace laylearn {
 namespace {
@@ -117,11 +119,98 @@ OwnLayout own_layout(const ConfigNode& node, const ParameterSpace& space,
   return layout;
 }
 
+// `concurrent: {SETTING: {task: TASK, space: SPACE, every: N, weight: W}}`: each candidate's
+// re-opened lower policy (in the lower layer's space SPACE, a list of dimensions) is also scored
+// in the lower layer's own task (concurrent layered learning): one trial of
+// TASK for every N trials of the layer's task, attached to trials 0, N, 2N, ... of the
+// evaluation (their `detail.concurrent.SETTING`, their robot time added to theirs), and the
+// score is the task's own plus W times TASK's score of those trials.
+struct LowerScore {
+  std::string setting;
+  std::shared_ptr<const Task> task;  // the lower layer's own task, on `space`
+  int every = 1;
+  double weight = 0;
+  Policy base;                                               // the lower policy, in its order
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> slots;  // (its position, joint index)
+
+  Policy lower_policy(const Policy& joint) const {
+    Policy p = base;
+    for (const auto& [at, from] : slots) p[at] = joint[from];
+    return p;
+  }
+  std::vector<TrialOutcome> attached(std::span<const TrialOutcome> trials) const {
+    std::vector<TrialOutcome> out;
+    for (const TrialOutcome& t : trials) {
+      const auto c = t.detail.find("concurrent");
+      if (c == t.detail.end() || !c->contains(setting)) continue;
+      out.push_back(TrialOutcome::from_json(c->at(setting)));
+    }
+    return out;
+  }
+};
+
+std::vector<LowerScore> read_lower_scores(const ConfigNode& node,
+                                          const std::vector<ReopenedParameter>& reopened,
+                                          const InnerRecipe& recipe,
+                                          const std::filesystem::path& dir) {
+  std::vector<LowerScore> scores;
+  const auto concurrent = node.get("concurrent");
+  if (!concurrent) return scores;
+  if (!concurrent->is_map() || concurrent->keys().empty()) {
+    concurrent->fail(
+        "a map {setting: {task: TASK, space: SPACE, every: N, weight: W}} naming re-opened "
+        "settings");
+  }
+  for (const std::string& setting : concurrent->keys()) {
+    const ConfigNode entry = concurrent->at(setting);
+    const auto lower = recipe.lowers.find(setting);
+    if (lower == recipe.lowers.end()) {
+      entry.fail("a setting whose parameters `reopen:` re-opens", "'" + setting + "'");
+    }
+    entry.expect_map();
+    entry.check_keys({"task", "space", "every", "weight"});
+    LowerScore l;
+    l.setting = setting;
+    const std::int64_t every = entry.at("every").as_int();
+    if (every < 1 || every > 1000000) entry.at("every").fail("a whole number from 1 to 1000000");
+    l.every = static_cast<int>(every);
+    l.weight = entry.at("weight").as_double();
+    if (!std::isfinite(l.weight) || l.weight < 0) entry.at("weight").fail("a number >= 0");
+    // The lower task on the lower layer's space; a candidate's lower policy is the lower policy
+    // the task is handed, in that space's order, with the re-opened parameters at its values.
+    ParameterSpace lower_space = ParameterSpace::from_config(entry.at("space"));
+    std::vector<double> values;
+    for (std::size_t k = 0; k < lower_space.size(); ++k) {
+      const std::string& name = lower_space[k].name;
+      if (!lower->second.has(name)) {
+        entry.at("space").fail("the space of the lower policy in task." + setting + " {" +
+                                   join(lower->second.keys(), ", ") + "}",
+                               "a space with '" + name + "'");
+      }
+      values.push_back(lower->second.at(name).as_double());
+      for (const ReopenedParameter& r : reopened) {
+        if (r.setting == setting && r.parameter == name) {
+          l.slots.emplace_back(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(r.index));
+        }
+      }
+    }
+    l.base = Eigen::Map<const Policy>(values.data(), static_cast<Eigen::Index>(values.size()));
+    l.task = make_task(entry.at("task"), lower_space, dir);
+    scores.push_back(std::move(l));
+  }
+  return scores;
+}
+
 class ReopenedWorker final : public Worker {
  public:
   ReopenedWorker(InnerRecipe recipe, const std::vector<ReopenedParameter>& reopened,
-                 const OwnLayout& own)
-      : recipe_(std::move(recipe)), reopened_(reopened), own_(own) {}
+                 const OwnLayout& own, const std::vector<LowerScore>& scores,
+                 std::vector<std::unique_ptr<Worker>> lower_workers)
+      : recipe_(std::move(recipe)),
+        reopened_(reopened),
+        own_(own),
+        scores_(scores),
+        lower_workers_(std::move(lower_workers)) {}
 
   std::vector<TrialOutcome> evaluate(const Policy& policy, int trials, const Seed& seed,
                                      const TrialCallback& on_trial) override {
@@ -137,13 +226,39 @@ class ReopenedWorker final : public Worker {
       worker_ = task_->make_worker();
       values_ = values;
     }
-    return worker_->evaluate(own_.own(policy), trials, seed, on_trial);
+    if (scores_.empty()) return worker_->evaluate(own_.own(policy), trials, seed, on_trial);
+    // The lower layer's own trials first, each from its own seed, so every trial of the layer's
+    // task carries its attachment when it is reported.
+    std::vector<std::vector<TrialOutcome>> lower(scores_.size());
+    for (std::size_t c = 0; c < scores_.size(); ++c) {
+      const LowerScore& l = scores_[c];
+      lower[c] =
+          lower_workers_[c]->evaluate(l.lower_policy(policy), (trials + l.every - 1) / l.every,
+                                      seed.child("concurrent").child(l.setting), nullptr);
+    }
+    const auto attach = [&](int k, TrialOutcome o) {
+      for (std::size_t c = 0; c < scores_.size(); ++c) {
+        const LowerScore& l = scores_[c];
+        if (k % l.every != 0) continue;
+        const TrialOutcome& t = lower[c].at(static_cast<std::size_t>(k / l.every));
+        o.detail["concurrent"][l.setting] = t.to_json();
+        o.robot_seconds += t.robot_seconds;
+      }
+      return o;
+    };
+    TrialCallback reported;
+    if (on_trial) reported = [&](int k, const TrialOutcome& o) { on_trial(k, attach(k, o)); };
+    std::vector<TrialOutcome> out = worker_->evaluate(own_.own(policy), trials, seed, reported);
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = attach(static_cast<int>(k), out[k]);
+    return out;
   }
 
  private:
   InnerRecipe recipe_;
   std::vector<ReopenedParameter> reopened_;
   OwnLayout own_;
+  std::vector<LowerScore> scores_;
+  std::vector<std::unique_ptr<Worker>> lower_workers_;
   std::vector<double> values_;
   std::unique_ptr<Task> task_;
   std::unique_ptr<Worker> worker_;
@@ -152,22 +267,37 @@ class ReopenedWorker final : public Worker {
 class ReopenedTask final : public Task {
  public:
   ReopenedTask(InnerRecipe recipe, ParameterSpace space, std::vector<ReopenedParameter> reopened,
-               OwnLayout own, std::unique_ptr<Task> prototype)
+               OwnLayout own, std::vector<LowerScore> scores, std::unique_ptr<Task> prototype)
       : recipe_(std::move(recipe)),
         space_(std::move(space)),
         reopened_(std::move(reopened)),
         own_(std::move(own)),
+        scores_(std::move(scores)),
         prototype_(std::move(prototype)) {}
 
   std::string name() const override { return prototype_->name(); }
   const ParameterSpace& space() const override { return space_; }
-  std::string score_unit() const override { return prototype_->score_unit(); }
+  std::string score_unit() const override {
+    std::string unit = prototype_->score_unit();
+    for (const LowerScore& l : scores_) {
+      unit += " + " + fmt_num(l.weight) + " x " + l.task->score_unit() + " (" + l.setting + ")";
+    }
+    return unit;
+  }
   std::unique_ptr<Worker> make_worker() const override {
     const std::lock_guard<std::mutex> guard(copy_lock_);
-    return std::make_unique<ReopenedWorker>(recipe_.copy(), reopened_, own_);
+    std::vector<std::unique_ptr<Worker>> lower;
+    for (const LowerScore& l : scores_) lower.push_back(l.task->make_worker());
+    return std::make_unique<ReopenedWorker>(recipe_.copy(), reopened_, own_, scores_,
+                                            std::move(lower));
   }
   double aggregate(std::span<const TrialOutcome> trials) const override {
-    return prototype_->aggregate(trials);
+    double score = prototype_->aggregate(trials);
+    for (const LowerScore& l : scores_) {
+      const std::vector<TrialOutcome> lower = l.attached(trials);
+      if (!lower.empty()) score += l.weight * l.task->aggregate(lower);
+    }
+    return score;
   }
   std::optional<ValueRange> trial_value_range() const override {
     return prototype_->trial_value_range();
@@ -178,6 +308,7 @@ class ReopenedTask final : public Task {
   ParameterSpace space_;
   std::vector<ReopenedParameter> reopened_;
   OwnLayout own_;
+  std::vector<LowerScore> scores_;
   std::unique_ptr<Task> prototype_;  // the inner task at the space's initial policy
   mutable std::mutex copy_lock_;     // make_worker may be called from several threads
 };
@@ -242,6 +373,8 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
   }
   OwnLayout own = own_layout(node, space, taken, config_dir);
   recipe.own = own.space;
+  std::vector<LowerScore> scores = read_lower_scores(node, reopened, recipe, config_dir);
+  inner_yaml.remove("concurrent");
   inner_yaml.remove("hold");
   // Built at the initial policy and at both corners of the re-opened bounds: a lower policy the
   // inner task refuses is refused here, not in a trial.
@@ -254,7 +387,7 @@ std::unique_ptr<Task> make_reopened_task(const ConfigNode& node, const Parameter
   at([](const Dimension& d) { return d.upper; });
   std::unique_ptr<Task> prototype = at([](const Dimension& d) { return d.initial; });
   return std::make_unique<ReopenedTask>(std::move(recipe), space, std::move(reopened),
-                                        std::move(own), std::move(prototype));
+                                        std::move(own), std::move(scores), std::move(prototype));
 }
 
 ReopenedSplit split_reopened_policy(const ConfigNode& node, const ParameterSpace& space,

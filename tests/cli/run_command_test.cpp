@@ -203,6 +203,36 @@ TEST_F(RunCommand, ARefiningStackKilledWhileItsRefineLayerLearnsOrFreezesResumes
   }
 }
 
+TEST_F(RunCommand, AConcurrentStackKilledWhileItsUpperLayerLearnsOrFreezesResumesToTheSameFiles) {
+  const auto cfg = write("concurrent.yaml", testing::concurrent_experiment(2)).string();
+  ASSERT_EQ(run(cfg, "whole").status, 0);
+  const std::vector<KillPoint> points = {
+      {"learning", "layers/top/iterations.jsonl", "\n", 3},
+      {"freezing", "layers/top/result.yaml", "policy", 1},
+  };
+  for (const KillPoint& p : points) {
+    const std::string out = "killed-" + p.name;
+    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
+    const auto resumed = run(cfg, out, {"--resume"});
+    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
+    for (const std::string file : {"experiment.yaml", "manifest.json", "report.json",
+                                   "layers/top/result.yaml", "layers/top/parts/base.yaml",
+                                   "layers/top/parts/top.yaml", "layers/top/iterations.jsonl"}) {
+      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
+    }
+    EXPECT_EQ(sorted_lines(read(dir_ / out / "layers/top/trials.jsonl")),
+              sorted_lines(read(dir_ / "whole/layers/top/trials.jsonl")))
+        << p.name;
+  }
+  EXPECT_NE(read(dir_ / "whole/report.md")
+                .find("- concurrent: each candidate's lower policy also scored in that layer's "
+                      "own task (lower: one trial per 2, weight 0.5)"),
+            std::string::npos);
+  // Its trials carry the base task's trials they were scored with.
+  EXPECT_NE(read(dir_ / "whole/layers/top/trials.jsonl").find("\"concurrent\":{\"lower\":"),
+            std::string::npos);
+}
+
 TEST_F(RunCommand, RefusesBadExperimentsWithStatusTwoAMessageAndNoDirectory) {
   const std::string good = testing::two_layer_experiment();
   struct Case {

@@ -78,4 +78,14 @@ inline std::string refining_experiment(int trial_wall_ms = 0) {
 )";
 }
 
+// The two-layer stack with the top layer learning base's a and b concurrently (`concurrent:`),
+// one base trial per two of its own, weight 0.5, from base's initial policy.
+inline std::string concurrent_experiment(int trial_wall_ms = 0) {
+  std::string e = two_layer_experiment(trial_wall_ms);
+  const std::string anchor = "    uses: [base]\n";
+  e.insert(e.find(anchor) + anchor.size(),
+           "    concurrent: {layer: base, every: 2, weight: 0.5, from: initial}\n");
+  return e;
+}
+
 }  // namespace laylearn::testing

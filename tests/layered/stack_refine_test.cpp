@@ -209,6 +209,40 @@ TEST_F(StackRefine, OnTheOverlappingBenchmarkRefinementReachesItsKnownCeiling) {
   EXPECT_LE(seam, seam_ceiling + 1e-12);
   EXPECT_GT(seam, seam_ceiling - 1.5);
   EXPECT_GT(seam, plugged + 5.0);
+
+  // Concurrent: a and b from the bottom layer's initial policy, learned with x and y, scored in
+  // the upper task plus (weight 1) the bottom layer's own task: the best of the sum is -6.5, at
+  // (a, b) = (1.5, -1), between the two tasks' optima (0, 0) and (3, -2).
+  const ConfigNode c = policy(out / "layers/top_concurrent/result.yaml");
+  const double ca = c.at("lower.a").as_double(), cb = c.at("lower.b").as_double();
+  const double sum = value(c.at("x").as_double(), c.at("y").as_double(), ca, cb) -
+                     ((ca - 3) * (ca - 3) + (cb + 2) * (cb + 2));
+  EXPECT_LE(sum, -6.5 + 1e-12);
+  EXPECT_GT(sum, -6.5 - 2.0);
+  EXPECT_GT(ca, 0.5);
+  EXPECT_LT(ca, 2.5);
+  EXPECT_LT(cb, -0.25);
+  EXPECT_GT(cb, -1.75);
+}
+
+TEST_F(StackRefine, RefusesBadConcurrentLayersBeforeAnyWork) {
+  const auto refused = [&](const std::string& concurrent, const std::string& expected) {
+    std::string e = testing::two_layer_experiment();
+    e.insert(e.find("    uses: [base]\n") + 17, concurrent);
+    const std::string error = error_of(e);
+    EXPECT_NE(error.find(expected), std::string::npos) << concurrent << "\n" << error;
+  };
+  refused("    concurrent: {layer: top, every: 1, weight: 1}\n", "a layer this layer uses");
+  refused("    concurrent: {layer: base, every: 0, weight: 1}\n", "a whole number from 1");
+  refused("    concurrent: {layer: base, every: 1, weight: -2}\n", "a number >= 0");
+  refused("    concurrent: {layer: base, every: 1, weight: 1, from: scratch}\n",
+          "expected learned or initial");
+  refused("    concurrent: {layer: base, every: 1, weight: 1, parameters: [c]}\n",
+          "a parameter of layer 'base' {a, b}");
+  refused(
+      "    concurrent: {layer: base, every: 1, weight: 1}\n    reopen: [{layer: base, "
+      "parameters: [a]}]\n",
+      "reopen: or concurrent:, not both");
 }
 
 // A seam layer's own learned parameters start from the held layer's learned values and end in

@@ -171,5 +171,61 @@ TEST_F(ReopenedTaskTest, AHeldPolicysTrialIsTheInnerTasksTrialOnThatPolicy) {
   EXPECT_NE(error_of(base + "hold: missing.yaml}", lower_only).find("hold"), std::string::npos);
 }
 
+// `concurrent:`: each candidate's lower policy is also run in the lower layer's own task, one
+// trial per `every` trials of the layer's, attached to trials 0, every, ... (their robot time
+// added), and the score is the task's own plus weight times the lower task's.
+TEST_F(ReopenedTaskTest, AConcurrentTaskScoresTheLowerPolicyInItsOwnTaskToo) {
+  const std::string lower_task = "{name: noisy_quadratic, optimum: {a: 3, b: -2}, noise_sd: 0.5}";
+  const std::string lower_space =
+      "[{name: a, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}, "
+      "{name: b, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}]";
+  const auto t = task(
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+      "noise_sd: 0.5, reopen: {lower: [a]}, concurrent: {lower: {task: " +
+      lower_task + ", space: " + lower_space + ", every: 2, weight: 0.5}}}");
+  // (x, y, a) = (1, 0, 5): the inner task's 5 trials on the lower (5, -4), and 3 trials of the
+  // lower task at (5, -4) from the evaluation's seed's child "concurrent", "lower".
+  const auto got = t->make_worker()->evaluate(Eigen::Vector3d(1, 0, 5), 5, Seed(3), nullptr);
+  const auto inner =
+      make_task(ConfigNode::parse("{name: shifted_quadratic, lower: {a: 5, b: -4}, offset: {x: 1}, "
+                                  "shift: {x: a, y: b}, noise_sd: 0.5}",
+                                  "i.yaml"),
+                kOwn, dir_);
+  const auto upper = inner->make_worker()->evaluate(Eigen::Vector2d(1, 0), 5, Seed(3), nullptr);
+  const auto own_task =
+      make_task(ConfigNode::parse(lower_task, "l.yaml"),
+                ParameterSpace({{"a", "mm", 0, 0.5, -10, 10}, {"b", "mm", 0, 0.5, -10, 10}}), dir_);
+  const auto lower = own_task->make_worker()->evaluate(
+      Eigen::Vector2d(5, -4), 3, Seed(3).child("concurrent").child("lower"), nullptr);
+  ASSERT_EQ(got.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(got[k].value, upper[k].value);
+    const bool attached = k % 2 == 0;
+    EXPECT_EQ(got[k].detail.contains("concurrent"), attached) << k;
+    if (!attached) continue;
+    EXPECT_EQ(TrialOutcome::from_json(got[k].detail["concurrent"]["lower"]), lower[k / 2]);
+    EXPECT_EQ(got[k].robot_seconds, upper[k].robot_seconds + lower[k / 2].robot_seconds);
+  }
+  EXPECT_DOUBLE_EQ(t->aggregate(got), inner->aggregate(upper) + 0.5 * own_task->aggregate(lower));
+  EXPECT_EQ(t->score_unit(),
+            inner->score_unit() + " + 0.5 x " + own_task->score_unit() + " (lower)");
+  // Refused: a setting not re-opened, a bad every or weight.
+  const std::string base =
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+      "reopen: {lower: [a]}, concurrent: ";
+  EXPECT_NE(error_of(base + "{gait: {task: " + lower_task + ", space: " + lower_space +
+                     ", every: 1, weight: 1}}}")
+                .find("a setting whose parameters `reopen:` re-opens"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "{lower: {task: " + lower_task + ", space: " + lower_space +
+                     ", every: 0, weight: 1}}}")
+                .find("a whole number from 1"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "{lower: {task: " + lower_task + ", space: " + lower_space +
+                     ", every: 1, weight: -1}}}")
+                .find("a number >= 0"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace laylearn
