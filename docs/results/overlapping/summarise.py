@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""The tables of docs/results/overlapping.md from run.sh's and refine.sh's output folder.
+
+    /usr/bin/python3 docs/results/overlapping/summarise.py OUT
+
+Per seed: each learned policy's success on the same 500 fresh trials (seed 1901) with the
+program's own 95% Wilson interval, the body heights it walks on and that gait's speed over 30
+traversals (seed 2); then the paired differences over the five seeds, mean and 95% t-interval
+(scripts/t_interval.py, the rule of src/core/stats.hpp).
+"""
+import json
+import os
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..", "scripts"))
+from t_interval import mean_ci95  # noqa: E402
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def heights(path):
+    with open(path) as f:
+        p = yaml.safe_load(f)["policy"]
+    return p["front_body_height"], p["rear_body_height"]
+
+
+def rate(e):
+    lo, hi = e["ci95"]
+    return f"{100 * e['success_rate']:.1f}% [{100 * lo:.1f}, {100 * hi:.1f}]"
+
+
+def main(out):
+    ev = os.path.join(out, "evaluations")
+    gait_a = "docs/results/reproduction/layers/gait_A/result.yaml"
+    speed_a = load_json(os.path.join(ev, "speed-A.json"))["speed_mm_s_mean"]
+    initial = load_json(os.path.join(ev, "initial.json"))
+    fa, ra = heights(gait_a)
+    print(f"gait A: front / rear {fa:.2f} / {ra:.2f} cm, {speed_a:.0f} mm/s; the initial "
+          f"acquisition policy on it: {rate(initial)}, ball under the robot "
+          f"{initial['ball_under_robot']}, falls {initial['falls']}, time-outs {initial['timeouts']}")
+    print()
+    print("| seed | sequential | re-opened | its front / rear height (cm) | its gait's speed (mm/s) "
+          "| difference | refined (the sequential policy held) | its front / rear (cm) "
+          "| its speed (mm/s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    diffs, ref_diffs, speed_loss, ref_loss, under = [], [], [], [], []
+    for s in range(1, 6):
+        seq_p, re_p = os.path.join(ev, f"seq-{s}.json"), os.path.join(ev, f"reopen-{s}.json")
+        if not (os.path.exists(seq_p) and os.path.exists(re_p)):
+            continue
+        seq, re = load_json(seq_p), load_json(re_p)
+        f, r = heights(os.path.join(out, f"reopen-{s}", "parts", "gait.yaml"))
+        sp = load_json(os.path.join(ev, f"speed-reopen-{s}.json"))["speed_mm_s_mean"]
+        d = re["success_rate"] - seq["success_rate"]
+        diffs.append(d)
+        speed_loss.append(sp - speed_a)
+        under.append((seq["ball_under_robot"], re["ball_under_robot"]))
+        row = (f"| {s} | {rate(seq)} | {rate(re)} | {f:.2f} / {r:.2f} | {sp:.0f} "
+               f"| {100 * d:+.1f} |")
+        ref_p = os.path.join(ev, f"refine-{s}.json")
+        if os.path.exists(ref_p):
+            ref = load_json(ref_p)
+            rf, rr = heights(os.path.join(out, f"refine-{s}", "parts", "gait.yaml"))
+            rsp = load_json(os.path.join(ev, f"speed-refine-{s}.json"))["speed_mm_s_mean"]
+            ref_diffs.append(ref["success_rate"] - seq["success_rate"])
+            ref_loss.append(rsp - speed_a)
+            row += f" {rate(ref)} | {rf:.2f} / {rr:.2f} | {rsp:.0f} |"
+        else:
+            row += " | | |"
+        print(row)
+    print()
+
+    def line(name, xs, scale, unit):
+        if len(xs) < 2:
+            return
+        m, (lo, hi) = mean_ci95([scale * x for x in xs])
+        print(f"- {name}: {m:+.1f} {unit}, 95% t-interval [{lo:+.1f}, {hi:+.1f}] over {len(xs)} seeds")
+
+    line("re-opened minus sequential, success", diffs, 100, "points")
+    line("refined minus sequential, success", ref_diffs, 100, "points")
+    line("the re-opened gait's speed minus gait A's", speed_loss, 1, "mm/s")
+    line("the refined gait's speed minus gait A's", ref_loss, 1, "mm/s")
+    print(f"- ball under the robot (sequential, re-opened) per seed: {under}")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
