@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""The tables of docs/results/overlapping.md from run.sh's and refine.sh's output folder.
+"""The tables of docs/results/overlapping.md from run.sh's and refine.sh's output folder, and
+with --figure SVG its bar chart (gnuplot).
 
-    /usr/bin/python3 docs/results/overlapping/summarise.py OUT
+    /usr/bin/python3 docs/results/overlapping/summarise.py OUT [--figure docs/figures/overlapping-success.svg]
 
 Per seed: each learned policy's success on the same 500 fresh trials (seed 1901) with the
 program's own 95% Wilson interval, the body heights it walks on and that gait's speed over 30
@@ -10,7 +11,9 @@ traversals (seed 2); then the paired differences over the five seeds, mean and 9
 """
 import json
 import os
+import subprocess
 import sys
+import tempfile
 
 import yaml
 
@@ -34,7 +37,40 @@ def rate(e):
     return f"{100 * e['success_rate']:.1f}% [{100 * lo:.1f}, {100 * hi:.1f}]"
 
 
-def main(out):
+def figure(rows, svg):
+    """Grouped bars: per seed, each policy's success with its Wilson interval."""
+    with tempfile.TemporaryDirectory() as tmp:
+        data = os.path.join(tmp, "success.dat")
+        with open(data, "w") as f:
+            for seed, cells in rows:
+                f.write(f"{seed}")
+                for e in cells:
+                    if e is None:
+                        f.write(" NaN NaN NaN")
+                    else:
+                        f.write(f" {100 * e['success_rate']} {100 * e['ci95'][0]} {100 * e['ci95'][1]}")
+                f.write("\n")
+        script = f"""
+set terminal svg size 760,420 font 'sans,12' background '#ffffff'
+set output '{svg}'
+set title "Ball acquisition on the reproduction's gait A: 500 fresh trials per learned policy"
+set ylabel 'success (%)'
+set xlabel 'seed'
+set yrange [0:100]
+set grid ytics
+set key below
+set style data histogram
+set style histogram errorbars gap 1 lw 1
+set style fill solid 0.8 border -1
+plot '{data}' using 2:3:4:xtic(1) title 'sequential (gait frozen)' lc rgb '#8c8c8c', \
+     '' using 5:6:7 title 'body heights re-opened' lc rgb '#2b7bba'"""
+        if any(cells[2] is not None for _, cells in rows):
+            script += ", '' using 8:9:10 title 'body heights refined, policy held' lc rgb '#e08214'"
+        script += "\n"
+        subprocess.run(["gnuplot"], input=script, text=True, check=True)
+
+
+def main(out, svg=None):
     ev = os.path.join(out, "evaluations")
     gait_a = "docs/results/reproduction/layers/gait_A/result.yaml"
     speed_a = load_json(os.path.join(ev, "speed-A.json"))["speed_mm_s_mean"]
@@ -49,6 +85,7 @@ def main(out):
           "| its speed (mm/s) |")
     print("|---|---|---|---|---|---|---|---|---|")
     diffs, ref_diffs, speed_loss, ref_loss, under = [], [], [], [], []
+    bars = []
     for s in range(1, 6):
         seq_p, re_p = os.path.join(ev, f"seq-{s}.json"), os.path.join(ev, f"reopen-{s}.json")
         if not (os.path.exists(seq_p) and os.path.exists(re_p)):
@@ -63,8 +100,9 @@ def main(out):
         row = (f"| {s} | {rate(seq)} | {rate(re)} | {f:.2f} / {r:.2f} | {sp:.0f} "
                f"| {100 * d:+.1f} |")
         ref_p = os.path.join(ev, f"refine-{s}.json")
-        if os.path.exists(ref_p):
-            ref = load_json(ref_p)
+        ref = load_json(ref_p) if os.path.exists(ref_p) else None
+        bars.append((s, [seq, re, ref]))
+        if ref is not None:
             rf, rr = heights(os.path.join(out, f"refine-{s}", "parts", "gait.yaml"))
             rsp = load_json(os.path.join(ev, f"speed-refine-{s}.json"))["speed_mm_s_mean"]
             ref_diffs.append(ref["success_rate"] - seq["success_rate"])
@@ -86,9 +124,11 @@ def main(out):
     line("the re-opened gait's speed minus gait A's", speed_loss, 1, "mm/s")
     line("the refined gait's speed minus gait A's", ref_loss, 1, "mm/s")
     print(f"- ball under the robot (sequential, re-opened) per seed: {under}")
+    if svg:
+        figure(bars, svg)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 4) or (len(sys.argv) == 4 and sys.argv[2] != "--figure"):
         sys.exit(__doc__)
-    main(sys.argv[1])
+    main(sys.argv[1], sys.argv[3] if len(sys.argv) == 4 else None)
