@@ -85,6 +85,8 @@ def main(out, svg=None):
           "| its speed (mm/s) |")
     print("|---|---|---|---|---|---|---|---|---|")
     diffs, ref_diffs, speed_loss, ref_loss, under = [], [], [], [], []
+    ref_vs_re = []
+    failures = []
     bars = []
     for s in range(1, 6):
         seq_p, re_p = os.path.join(ev, f"seq-{s}.json"), os.path.join(ev, f"reopen-{s}.json")
@@ -102,7 +104,9 @@ def main(out, svg=None):
         ref_p = os.path.join(ev, f"refine-{s}.json")
         ref = load_json(ref_p) if os.path.exists(ref_p) else None
         bars.append((s, [seq, re, ref]))
+        failures.append((s, seq, re, ref))
         if ref is not None:
+            ref_vs_re.append(ref["success_rate"] - re["success_rate"])
             rf, rr = heights(os.path.join(out, f"refine-{s}", "parts", "gait.yaml"))
             rsp = load_json(os.path.join(ev, f"speed-refine-{s}.json"))["speed_mm_s_mean"]
             ref_diffs.append(ref["success_rate"] - seq["success_rate"])
@@ -121,9 +125,23 @@ def main(out, svg=None):
 
     line("re-opened minus sequential, success", diffs, 100, "points")
     line("refined minus sequential, success", ref_diffs, 100, "points")
+    line("refined minus re-opened, success", ref_vs_re, 100, "points")
     line("the re-opened gait's speed minus gait A's", speed_loss, 1, "mm/s")
     line("the refined gait's speed minus gait A's", ref_loss, 1, "mm/s")
-    print(f"- ball under the robot (sequential, re-opened) per seed: {under}")
+    print()
+    print("| arm | seed | time-outs | falls | ball under the robot | captures under the chin "
+          "| robot s / trial |")
+    print("|---|---|---|---|---|---|---|")
+
+    def fail_row(arm, seed, e):
+        print(f"| {arm} | {seed} | {e['timeouts']} | {e['falls']} | {e['ball_under_robot']} "
+              f"| {e['captures_under_chin']} | {e['robot_seconds'] / e['trials']:.1f} |")
+
+    fail_row("initial policy on gait A", "", initial)
+    for arm, k in (("sequential", 1), ("re-opened", 2), ("refined", 3)):
+        for row in failures:
+            if row[k] is not None:
+                fail_row(arm, row[0], row[k])
     if svg:
         figure(bars, svg)
 
