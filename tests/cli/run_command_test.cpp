@@ -233,6 +233,27 @@ TEST_F(RunCommand, AConcurrentStackKilledWhileItsUpperLayerLearnsOrFreezesResume
             std::string::npos);
 }
 
+TEST_F(RunCommand, ASeamStackKilledWhileItsSeamLayerLearnsOrFreezesResumesToTheSameFiles) {
+  const auto cfg = write("seam.yaml", testing::seam_experiment(2)).string();
+  ASSERT_EQ(run(cfg, "whole").status, 0);
+  const std::vector<KillPoint> points = {
+      {"learning", "layers/joined/iterations.jsonl", "\n", 3},
+      {"freezing", "layers/joined/result.yaml", "policy", 1},
+  };
+  for (const KillPoint& p : points) {
+    const std::string out = "killed-" + p.name;
+    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
+    const auto resumed = run(cfg, out, {"--resume"});
+    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
+    for (const std::string file :
+         {"experiment.yaml", "manifest.json", "report.json", "layers/joined/result.yaml",
+          "layers/joined/parts/base.yaml", "layers/joined/parts/joined.yaml",
+          "layers/joined/iterations.jsonl"}) {
+      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
+    }
+  }
+}
+
 TEST_F(RunCommand, RefusesBadExperimentsWithStatusTwoAMessageAndNoDirectory) {
   const std::string good = testing::two_layer_experiment();
   struct Case {

@@ -1,7 +1,9 @@
 // Every learn config shipped in configs/ reads, and its task and learner can be built: the
 // experiments are data, and this keeps them from going stale.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <map>
 
 #include <cstdlib>
 #include <filesystem>
@@ -156,6 +158,29 @@ TEST(ShippedExperiment, TheCheckUsesAFreshTemporaryFolderAndRemovesIt) {
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedExperiment,
                          ::testing::Values("paper.yaml", "paper-quick.yaml",
                                            "paper-overlapping.yaml"));
+
+// configs/overlapping.yaml: the paper's layers with the sequential acquisition layer beside one of
+// each overlapping form on the gait's two body heights, every acquisition layer the paper's.
+TEST(ShippedExperiment, TheOverlappingStackHasEachFormOnTheBodyHeights) {
+  const std::string dir = std::string(LAYLEARN_SOURCE_DIR) + "/configs/";
+  const Experiment paper = read_experiment(dir + "paper.yaml");
+  const Experiment e = read_experiment(dir + "overlapping.yaml");
+  ASSERT_EQ(e.layers.size(), 5u);
+  std::map<std::string, const Layer*> by_name;
+  for (const Layer& l : e.layers) by_name[l.name] = &l;
+  for (const char* name : {"acquisition", "acquisition_reopened", "acquisition_concurrent"}) {
+    ASSERT_TRUE(by_name.contains(name)) << name;
+    EXPECT_EQ(by_name[name]->config.space, paper.layers[1].config.space) << name;
+    EXPECT_EQ(by_name[name]->config.budget.iterations, paper.layers[1].config.budget.iterations);
+  }
+  EXPECT_TRUE(by_name["acquisition"]->reopen.empty());
+  EXPECT_EQ(by_name["acquisition_reopened"]->reopen.at(0).parameters.size(), 2u);
+  EXPECT_TRUE(by_name["acquisition_concurrent"]->concurrent.has_value());
+  ASSERT_TRUE(by_name.contains("gait_refined"));
+  EXPECT_EQ(by_name["gait_refined"]->refine->in, "acquisition");
+  EXPECT_EQ(by_name["gait_refined"]->reopen.at(0).parameters.size(), 2u);
+  EXPECT_EQ(check_experiment(e)["layers"].size(), 5u);
+}
 
 // configs/paper-overlapping.yaml is configs/paper.yaml with the gait's two body heights re-opened
 // in the acquisition layer, with the gait space's increments and bounds; the layers are the same.

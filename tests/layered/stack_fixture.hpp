@@ -88,4 +88,21 @@ inline std::string concurrent_experiment(int trial_wall_ms = 0) {
   return e;
 }
 
+// The two-layer stack with its top layer learned apart, on a lower policy fixed at (0, 0), and a
+// layer joining the two at the seam: base's b and top's x learned (x with its own increment), the
+// rest held (`seam:`).
+inline std::string seam_experiment(int trial_wall_ms = 0) {
+  std::string e = two_layer_experiment(trial_wall_ms);
+  e.replace(e.find("    uses: [base]\n"), 17, "");
+  e.replace(e.find("task: {name: shifted_quadratic,"), 31,
+            "task: {name: shifted_quadratic, lower: {a: 0, b: 0},");
+  return e + R"(  - name: joined
+    seam: {layer: base, in: top, parameters: [b], own: [{name: x, increment: 0.25}]}
+    learner: {name: policy_gradient, policies_per_iteration: 8, include_base: true}
+    trials_per_policy: 2
+    budget: {iterations: 6}
+    final_trials: 20
+)";
+}
+
 }  // namespace laylearn::testing

@@ -248,18 +248,7 @@ TEST_F(StackRefine, RefusesBadConcurrentLayersBeforeAnyWork) {
 // A seam layer's own learned parameters start from the held layer's learned values and end in
 // its part with the held ones; the saved experiment gives the same run.
 TEST_F(StackRefine, ASeamLearnsTheNamedParametersOfBothLayersAndHoldsTheRest) {
-  std::string e = testing::two_layer_experiment();
-  // The upper layer learned apart, on a fixed lower policy.
-  e.replace(e.find("    uses: [base]\n"), 17, "");
-  e.replace(e.find("task: {name: shifted_quadratic,"), 31,
-            "task: {name: shifted_quadratic, lower: {a: 0, b: 0},");
-  e += R"(  - name: joined
-    seam: {layer: base, in: top, parameters: [b], own: [{name: x, increment: 0.25}]}
-    learner: {name: policy_gradient, policies_per_iteration: 8, include_base: true}
-    trials_per_policy: 2
-    budget: {iterations: 6}
-    final_trials: 20
-)";
+  const std::string e = testing::seam_experiment();
   const std::string progress = run(e, "out");
   EXPECT_NE(progress.find("joining layer 'base' to layer 'top''s task at the seam: learning {b} of "
                           "'base' and {x} of 'top', the rest held"),
