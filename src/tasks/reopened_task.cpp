@@ -168,7 +168,7 @@ std::vector<LowerScore> read_lower_scores(const ConfigNode& node,
       entry.fail("a setting whose parameters `reopen:` re-opens", "'" + setting + "'");
     }
     entry.expect_map();
-    entry.check_keys({"task", "space", "every", "weight"});
+    entry.check_keys({"task", "space", "space_file", "every", "weight"});
     LowerScore l;
     l.setting = setting;
     const std::int64_t every = entry.at("every").as_int();
@@ -178,12 +178,24 @@ std::vector<LowerScore> read_lower_scores(const ConfigNode& node,
     if (!std::isfinite(l.weight) || l.weight < 0) entry.at("weight").fail("a number >= 0");
     // The lower task on the lower layer's space; a candidate's lower policy is the lower policy
     // the task is handed, in that space's order, with the re-opened parameters at its values.
-    ParameterSpace lower_space = ParameterSpace::from_config(entry.at("space"));
+    // `space:` inline, or `space_file:` (relative to the config), as a learn config gives its own.
+    if (entry.has("space") == entry.has("space_file")) {
+      entry.fail("one of space (a list of dimensions) or space_file: the lower layer's space",
+                 entry.has("space") ? "both" : "neither");
+    }
+    const ConfigNode space_node =
+        entry.has("space") ? entry.at("space")
+                           : ConfigNode::load_file(entry.at("space_file")
+                                                       .as_existing_file(dir, "an existing parameter "
+                                                                              "space file (relative "
+                                                                              "to the config)")
+                                                       .string());
+    ParameterSpace lower_space = ParameterSpace::from_config(space_node);
     std::vector<double> values;
     for (std::size_t k = 0; k < lower_space.size(); ++k) {
       const std::string& name = lower_space[k].name;
       if (!lower->second.has(name)) {
-        entry.at("space").fail("the space of the lower policy in task." + setting + " {" +
+        space_node.fail("the space of the lower policy in task." + setting + " {" +
                                    join(lower->second.keys(), ", ") + "}",
                                "a space with '" + name + "'");
       }
