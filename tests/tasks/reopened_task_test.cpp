@@ -209,6 +209,18 @@ TEST_F(ReopenedTaskTest, AConcurrentTaskScoresTheLowerPolicyInItsOwnTaskToo) {
   EXPECT_DOUBLE_EQ(t->aggregate(got), inner->aggregate(upper) + 0.5 * own_task->aggregate(lower));
   EXPECT_EQ(t->score_unit(),
             inner->score_unit() + " + 0.5 x " + own_task->score_unit() + " (lower)");
+  // The lower space may be a file beside the config; neither or both is refused.
+  std::ofstream(dir_ / "lower-space.yaml") << lower_space << "\n";
+  const auto from_file = task(
+      "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
+      "noise_sd: 0.5, reopen: {lower: [a]}, concurrent: {lower: {task: " +
+      lower_task + ", space_file: lower-space.yaml, every: 2, weight: 0.5}}}");
+  EXPECT_EQ(from_file->make_worker()->evaluate(Eigen::Vector3d(1, 0, 5), 5, Seed(3), nullptr), got);
+  EXPECT_NE(error_of("{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, "
+                     "y: b}, reopen: {lower: [a]}, concurrent: {lower: {task: " +
+                     lower_task + ", every: 2, weight: 0.5}}}")
+                .find("one of space (a list of dimensions) or space_file"),
+            std::string::npos);
   // Refused: a setting not re-opened, a bad every or weight.
   const std::string base =
       "{name: shifted_quadratic, lower: lower.yaml, offset: {x: 1}, shift: {x: a, y: b}, "
