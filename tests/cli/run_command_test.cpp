@@ -51,6 +51,8 @@ class RunCommand : public testing::TempDirTest {
     return n;
   }
   // Runs the stack of `config` into `out` and kills it with SIGKILL at `p`, before it finished.
+  void expect_overlapping_layer_resumes(const std::string& experiment, const std::string& layer,
+                                        const std::vector<std::string>& files);
   void kill_run_at(const std::string& config, const std::string& out, const KillPoint& p) {
     const fs::path file = dir_ / out / p.file;
     const auto killed = testing::kill_when(
@@ -150,80 +152,62 @@ TEST_F(RunCommand, AStackKilledInEitherLayerOrBetweenResumesToTheSameResultsAndR
   }
 }
 
-TEST_F(RunCommand, AnOverlappingStackKilledWhileItsUpperLayerLearnsOrFreezesResumesToTheSameFiles) {
-  const auto cfg = write("reopen.yaml", testing::reopening_experiment(2)).string();
+// Runs the stack `experiment` whole, then kills it while `layer` learns and once its joint result
+// is written (while its parts, the refined lower result with its own measurement, are being made,
+// or just after), resumes each and compares the stack's files, `files` of the layer's folder and
+// (sorted) its parts' trials with the uninterrupted run's.
+void RunCommand::expect_overlapping_layer_resumes(const std::string& experiment,
+                                                  const std::string& layer,
+                                                  const std::vector<std::string>& files) {
+  const auto cfg = write(layer + ".yaml", experiment).string();
   ASSERT_EQ(run(cfg, "whole").status, 0);
-  // While the re-opening layer learns, and once its joint result is written (while its parts,
-  // the refined lower result with its own measurement, are being made, or just after).
+  const std::string dir = "layers/" + layer + "/";
   const std::vector<KillPoint> points = {
-      {"learning", "layers/top/iterations.jsonl", "\n", 3},
-      {"freezing", "layers/top/result.yaml", "policy", 1},
+      {"learning", dir + "iterations.jsonl", "\n", 3},
+      {"freezing", dir + "result.yaml", "policy", 1},
   };
   for (const KillPoint& p : points) {
     const std::string out = "killed-" + p.name;
     ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
     const auto resumed = run(cfg, out, {"--resume"});
     ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
-    for (const std::string file :
-         {"experiment.yaml", "manifest.json", "report.json", "layers/base/result.yaml",
-          "layers/top/result.yaml", "layers/top/parts/top.yaml", "layers/top/parts/base.yaml",
-          "layers/top/iterations.jsonl"}) {
+    std::vector<std::string> all = {"experiment.yaml", "manifest.json", "report.json",
+                                    dir + "result.yaml", dir + "iterations.jsonl"};
+    for (const std::string& f : files) all.push_back(dir + f);
+    for (const std::string& file : all) {
       EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
     }
-    EXPECT_EQ(sorted_lines(read(dir_ / out / "layers/top/parts/base-trials.jsonl")),
-              sorted_lines(read(dir_ / "whole/layers/top/parts/base-trials.jsonl")))
-        << p.name;
+    for (const auto& f : fs::directory_iterator(dir_ / "whole" / dir / "parts")) {
+      if (f.path().extension() != ".jsonl") continue;
+      const std::string name = dir + "parts/" + f.path().filename().string();
+      EXPECT_EQ(sorted_lines(read(dir_ / out / name)), sorted_lines(read(dir_ / "whole" / name)))
+          << p.name << ": " << name;
+    }
   }
 }
 
+TEST_F(RunCommand, AnOverlappingStackKilledWhileItsUpperLayerLearnsOrFreezesResumesToTheSameFiles) {
+  expect_overlapping_layer_resumes(testing::reopening_experiment(2), "top",
+                                   {"parts/top.yaml", "parts/base.yaml"});
+}
+
 TEST_F(RunCommand, ARefiningStackKilledWhileItsRefineLayerLearnsOrFreezesResumesToTheSameFiles) {
-  const auto cfg = write("refine.yaml", testing::refining_experiment(2)).string();
-  ASSERT_EQ(run(cfg, "whole").status, 0);
+  expect_overlapping_layer_resumes(testing::refining_experiment(2), "base_refined",
+                                   {"parts/base.yaml", "parts/base_refined.yaml"});
+  EXPECT_EQ(read(dir_ / "killed-learning/layers/top_again/result.yaml"),
+            read(dir_ / "whole/layers/top_again/result.yaml"));
   // The report says what the refine layer learned and what it held.
   EXPECT_NE(read(dir_ / "whole/report.md")
                 .find("a refinement: learned only lower parameters, lower.a, lower.b, in this task "
                       "with the task's own parameters held at `layers/top/result.yaml`"),
             std::string::npos);
-  const std::vector<KillPoint> points = {
-      {"learning", "layers/base_refined/iterations.jsonl", "\n", 3},
-      {"freezing", "layers/base_refined/result.yaml", "policy", 1},
-  };
-  for (const KillPoint& p : points) {
-    const std::string out = "killed-" + p.name;
-    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
-    const auto resumed = run(cfg, out, {"--resume"});
-    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
-    for (const std::string file :
-         {"experiment.yaml", "manifest.json", "report.json", "layers/top/result.yaml",
-          "layers/base_refined/result.yaml", "layers/base_refined/parts/base.yaml",
-          "layers/base_refined/parts/base_refined.yaml", "layers/base_refined/iterations.jsonl",
-          "layers/top_again/result.yaml"}) {
-      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
-    }
-  }
 }
 
 TEST_F(RunCommand, AConcurrentStackKilledWhileItsUpperLayerLearnsOrFreezesResumesToTheSameFiles) {
-  const auto cfg = write("concurrent.yaml", testing::concurrent_experiment(2)).string();
-  ASSERT_EQ(run(cfg, "whole").status, 0);
-  const std::vector<KillPoint> points = {
-      {"learning", "layers/top/iterations.jsonl", "\n", 3},
-      {"freezing", "layers/top/result.yaml", "policy", 1},
-  };
-  for (const KillPoint& p : points) {
-    const std::string out = "killed-" + p.name;
-    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
-    const auto resumed = run(cfg, out, {"--resume"});
-    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
-    for (const std::string file : {"experiment.yaml", "manifest.json", "report.json",
-                                   "layers/top/result.yaml", "layers/top/parts/base.yaml",
-                                   "layers/top/parts/top.yaml", "layers/top/iterations.jsonl"}) {
-      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
-    }
-    EXPECT_EQ(sorted_lines(read(dir_ / out / "layers/top/trials.jsonl")),
-              sorted_lines(read(dir_ / "whole/layers/top/trials.jsonl")))
-        << p.name;
-  }
+  expect_overlapping_layer_resumes(testing::concurrent_experiment(2), "top",
+                                   {"parts/top.yaml", "parts/base.yaml"});
+  EXPECT_EQ(sorted_lines(read(dir_ / "killed-learning/layers/top/trials.jsonl")),
+            sorted_lines(read(dir_ / "whole/layers/top/trials.jsonl")));
   EXPECT_NE(read(dir_ / "whole/report.md")
                 .find("- concurrent: each candidate's lower policy also scored in that layer's "
                       "own task (lower: one trial per 2, weight 0.5)"),
@@ -234,24 +218,8 @@ TEST_F(RunCommand, AConcurrentStackKilledWhileItsUpperLayerLearnsOrFreezesResume
 }
 
 TEST_F(RunCommand, ASeamStackKilledWhileItsSeamLayerLearnsOrFreezesResumesToTheSameFiles) {
-  const auto cfg = write("seam.yaml", testing::seam_experiment(2)).string();
-  ASSERT_EQ(run(cfg, "whole").status, 0);
-  const std::vector<KillPoint> points = {
-      {"learning", "layers/joined/iterations.jsonl", "\n", 3},
-      {"freezing", "layers/joined/result.yaml", "policy", 1},
-  };
-  for (const KillPoint& p : points) {
-    const std::string out = "killed-" + p.name;
-    ASSERT_NO_FATAL_FAILURE(kill_run_at(cfg, out, p));
-    const auto resumed = run(cfg, out, {"--resume"});
-    ASSERT_EQ(resumed.status, 0) << p.name << ": " << resumed.err;
-    for (const std::string file :
-         {"experiment.yaml", "manifest.json", "report.json", "layers/joined/result.yaml",
-          "layers/joined/parts/base.yaml", "layers/joined/parts/joined.yaml",
-          "layers/joined/iterations.jsonl"}) {
-      EXPECT_EQ(read(dir_ / out / file), read(dir_ / "whole" / file)) << p.name << ": " << file;
-    }
-  }
+  expect_overlapping_layer_resumes(testing::seam_experiment(2), "joined",
+                                   {"parts/base.yaml", "parts/joined.yaml"});
 }
 
 TEST_F(RunCommand, RefusesBadExperimentsWithStatusTwoAMessageAndNoDirectory) {
