@@ -44,7 +44,7 @@ def figure(rows, svg):
         with open(data, "w") as f:
             for seed, cells in rows:
                 f.write(f"{seed}")
-                for e in cells:
+                for e in cells + [None] * (4 - len(cells)):
                     if e is None:
                         f.write(" NaN NaN NaN")
                     else:
@@ -66,6 +66,9 @@ plot '{data}' using 2:3:4:xtic(1) title 'sequential (gait frozen)' lc rgb '#8c8c
      '' using 5:6:7 title 'body heights re-opened' lc rgb '#2b7bba'"""
         if any(cells[2] is not None for _, cells in rows):
             script += ", '' using 8:9:10 title 'body heights refined, policy held' lc rgb '#e08214'"
+        if any(len(cells) > 3 and cells[3] is not None for _, cells in rows):
+            script += (", '' using 11:12:13 title 'concurrent: re-opened, + 0.002 x mm/s' "
+                       "lc rgb '#1a9641'")
         script += "\n"
         subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
@@ -103,7 +106,9 @@ def main(out, svg=None):
                f"| {100 * d:+.1f} |")
         ref_p = os.path.join(ev, f"refine-{s}.json")
         ref = load_json(ref_p) if os.path.exists(ref_p) else None
-        bars.append((s, [seq, re, ref]))
+        con_p = os.path.join(ev, f"concurrent-{s}.json")
+        con = load_json(con_p) if os.path.exists(con_p) else None
+        bars.append((s, [seq, re, ref, con]))
         failures.append((s, seq, re, ref))
         if ref is not None:
             ref_vs_re.append(ref["success_rate"] - re["success_rate"])
@@ -142,6 +147,27 @@ def main(out, svg=None):
         for row in failures:
             if row[k] is not None:
                 fail_row(arm, row[0], row[k])
+    con_rows = [(seed, cells) for seed, cells in bars if cells[3] is not None]
+    if con_rows:
+        print()
+        print("| seed | concurrent | its front / rear (cm) | its speed (mm/s) | against sequential "
+              "| against re-opened |")
+        print("|---|---|---|---|---|---|")
+        c_seq, c_re, c_speed = [], [], []
+        for seed, (seq, re, _, con) in con_rows:
+            cf, cr = heights(os.path.join(out, f"concurrent-{seed}", "parts", "gait.yaml"))
+            csp = load_json(os.path.join(ev, f"speed-concurrent-{seed}.json"))["speed_mm_s_mean"]
+            c_seq.append(con["success_rate"] - seq["success_rate"])
+            c_re.append(con["success_rate"] - re["success_rate"])
+            c_speed.append(csp - speed_a)
+            print(f"| {seed} | {rate(con)} | {cf:.2f} / {cr:.2f} | {csp:.0f} "
+                  f"| {100 * c_seq[-1]:+.1f} | {100 * c_re[-1]:+.1f} |")
+        line("concurrent minus sequential, success", c_seq, 100, "points")
+        line("concurrent minus re-opened, success", c_re, 100, "points")
+        line("the concurrent gait's speed minus gait A's", c_speed, 1, "mm/s")
+        print()
+        for seed, (_, _, _, con) in con_rows:
+            fail_row("concurrent", seed, con)
     if svg:
         figure(bars, svg)
 
