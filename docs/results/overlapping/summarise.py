@@ -51,14 +51,14 @@ def figure(rows, svg):
                         f.write(f" {100 * e['success_rate']} {100 * e['ci95'][0]} {100 * e['ci95'][1]}")
                 f.write("\n")
         script = f"""
-set terminal svg size 760,420 font 'sans,12' background '#ffffff'
+set terminal svg size 820,430 font 'sans,12' background '#ffffff'
 set output '{svg}'
 set title "Ball acquisition on the reproduction's gait A: 500 fresh trials per learned policy"
 set ylabel 'success (%)'
 set xlabel 'seed'
 set yrange [0:100]
 set grid ytics
-set key below
+set key below maxrows 2 width 2
 set style data histogram
 set style histogram errorbars gap 1 lw 1
 set style fill solid 0.8 border -1

@@ -1,0 +1,36 @@
+layer: acquisition_A
+seed: 3
+robots: 2
+backend: {name: threads}
+task:
+  name: ball_acquisition
+  mode: continuous
+  time_limit_s: 60
+  near_wall_mm: 200
+  perception: ../../../configs/perception.yaml
+  gait: ../reproduction/layers/gait_A/result.yaml
+  reopen: {gait: [front_body_height, rear_body_height]}
+  concurrent:
+    gait:
+      task: {name: gait_traversal, timed_distance_mm: 1600, turnaround_mm: 1100, time_limit_s: 25}
+      space_file: ../../../configs/gait-space.yaml
+      every: 4
+      weight: 0.002
+space:
+  - {name: slowdown_dist, unit: mm, initial: 200, increment: 10, lower: 0, upper: 1000}
+  - {name: slowdown_factor, unit: "", initial: 0.8, increment: 0.05, lower: 0, upper: 1}
+  - {name: capture_angle, unit: deg, initial: 15, increment: 5, lower: 0, upper: 90}
+  - {name: capture_dist, unit: mm, initial: 110, increment: 10, lower: 0, upper: 500}
+  - {name: turn_cutoff, unit: deg, initial: 90, increment: 10, lower: 0, upper: 180}
+  - {name: gait.front_body_height, unit: cm, initial: 12.292408822466635, increment: 0.35, lower: 8, upper: 13}
+  - {name: gait.rear_body_height, unit: cm, initial: 10.68101765395585, increment: 0.35, lower: 8, upper: 13}
+learner:
+  name: policy_gradient
+  policies_per_iteration: 8
+  step_size: 2
+  include_base: true
+  step_convention: per_increment
+trials_per_policy: 12
+budget:
+  iterations: 10
+final_trials: 100
