@@ -56,19 +56,7 @@ LearnConfig with_inputs(const Layer& layer,
   if (layer.concurrent) {
     YAML::Node entry(YAML::NodeType::Map);
     entry["task"] = YAML::Clone(layer.concurrent->task.yaml());
-    YAML::Node space(YAML::NodeType::Sequence);
-    for (const Dimension& d : layer.concurrent->space.dimensions()) {
-      YAML::Node dim(YAML::NodeType::Map);
-      dim["name"] = d.name;
-      dim["unit"] = d.unit;
-      dim["initial"] = fmt_num(d.initial);
-      dim["increment"] = fmt_num(d.increment);
-      dim["lower"] = fmt_num(d.lower);
-      dim["upper"] = fmt_num(d.upper);
-      dim.SetStyle(YAML::EmitterStyle::Flow);
-      space.push_back(dim);
-    }
-    entry["space"] = space;
+    entry["space"] = space_yaml(layer.concurrent->space);
     entry["every"] = std::to_string(layer.concurrent->every);
     entry["weight"] = fmt_num(layer.concurrent->weight);
     YAML::Node concurrent(YAML::NodeType::Map);

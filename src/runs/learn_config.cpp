@@ -116,15 +116,9 @@ LearnConfig read_learn_config(const std::filesystem::path& file) {
   return c;
 }
 
-YAML::Node resolved_config(const LearnConfig& c, const nlohmann::json& learner_settings) {
-  YAML::Node out(YAML::NodeType::Map);
-  out["layer"] = scalar(c.layer);
-  out["seed"] = scalar(std::to_string(c.seed));
-  out["robots"] = scalar(std::to_string(c.robots));
-  out["backend"] = backend_yaml(c.backend);
-  out["task"] = YAML::Clone(c.task.yaml());
-  YAML::Node space(YAML::NodeType::Sequence);
-  for (const Dimension& d : c.space.dimensions()) {
+YAML::Node space_yaml(const ParameterSpace& space) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const Dimension& d : space.dimensions()) {
     YAML::Node dim(YAML::NodeType::Map);
     dim["name"] = scalar(d.name);
     dim["unit"] = scalar(d.unit);
@@ -133,9 +127,19 @@ YAML::Node resolved_config(const LearnConfig& c, const nlohmann::json& learner_s
     dim["lower"] = scalar(fmt_num(d.lower));
     dim["upper"] = scalar(fmt_num(d.upper));
     dim.SetStyle(YAML::EmitterStyle::Flow);
-    space.push_back(dim);
+    list.push_back(dim);
   }
-  out["space"] = space;
+  return list;
+}
+
+YAML::Node resolved_config(const LearnConfig& c, const nlohmann::json& learner_settings) {
+  YAML::Node out(YAML::NodeType::Map);
+  out["layer"] = scalar(c.layer);
+  out["seed"] = scalar(std::to_string(c.seed));
+  out["robots"] = scalar(std::to_string(c.robots));
+  out["backend"] = backend_yaml(c.backend);
+  out["task"] = YAML::Clone(c.task.yaml());
+  out["space"] = space_yaml(c.space);
   YAML::Node learner = YAML::Clone(c.learner.yaml());
   for (const auto& [key, value] : learner_settings.items()) {
     if (!learner[key].IsDefined()) learner[key] = json_scalar(value);

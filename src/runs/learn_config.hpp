@@ -53,6 +53,10 @@ void read_learning_settings(const ConfigNode& node, LearnConfig& config);
 std::uint64_t read_seed(const ConfigNode& node);
 int read_robots(const ConfigNode& node);
 
+// A space as config.yaml lists it: one flow map {name, unit, initial, increment, lower, upper}
+// per dimension, numbers in their shortest exact form.
+YAML::Node space_yaml(const ParameterSpace& space);
+
 // The config with every default filled in and the space inline: what config.yaml of a run holds.
 // `learner_settings` (Learner::settings()) supplies the learner's defaults.
 YAML::Node resolved_config(const LearnConfig& config, const nlohmann::json& learner_settings);
