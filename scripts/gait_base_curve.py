@@ -11,14 +11,13 @@ RUN_DIR/base-curve/curve.md and the numbers as curve.json.
 """
 import argparse
 import json
-import math
 import os
 import statistics
 import subprocess
 import sys
 
 from policy_file import policy_text
-from t_interval import t95
+from t_interval import mean_ci95, use_program
 
 
 def main():
@@ -29,6 +28,7 @@ def main():
     ap.add_argument("--robots", type=int, default=2)
     ap.add_argument("--laylearn", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "src", "cli", "laylearn"))
     a = ap.parse_args()
+    use_program(a.laylearn)
     iterations = [json.loads(l) for l in open(os.path.join(a.run_dir, "iterations.jsonl"))]
     bases = [(it["iteration"], it["base"]) for it in iterations]
     bases.append((len(iterations), iterations[-1]["next_base"]))
@@ -44,8 +44,8 @@ def main():
                              check=True, capture_output=True, text=True)
         r = json.loads(res.stdout)
         s = r["speeds_mm_s"]
-        half = t95(len(s) - 1) * statistics.stdev(s) / math.sqrt(len(s)) if len(s) > 1 else float("nan")
-        rows.append({"iteration": i, "speed_mm_s": statistics.mean(s), "ci95": [statistics.mean(s) - half, statistics.mean(s) + half],
+        mean, ci = mean_ci95(s) if len(s) > 1 else (statistics.mean(s), [float("nan"), float("nan")])
+        rows.append({"iteration": i, "speed_mm_s": mean, "ci95": ci,
                      "falls": r["falls"], "seed": a.seed + i})
         print(f"iteration {i}: {rows[-1]['speed_mm_s']:.1f} mm/s", file=sys.stderr)
     with open(os.path.join(out_dir, "curve.json"), "w") as f:

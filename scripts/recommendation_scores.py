@@ -30,7 +30,7 @@ import sys
 import yaml
 
 from policy_file import policy_text
-from t_interval import mean_ci95
+from t_interval import mean_ci95, use_program
 
 
 def shown(path, root):
@@ -180,6 +180,7 @@ def main():
     ap.add_argument("--laylearn", default=os.path.join(root, "build", "release", "src", "cli", "laylearn"))
     ap.add_argument("--out")
     a = ap.parse_args()
+    use_program(a.laylearn)
     try:
         budgets = [int(x) for x in a.at.split(",")]
     except ValueError:

@@ -1,15 +1,15 @@
 include(GoogleTest)
 
-# The interpreter the tests run scripts/*.py with: Debian's, which has the python3-yaml and
-# python3-scipy the scripts import (scripts/debian-packages.txt), not whichever python3 is first
-# on PATH; another with -DLAYLEARN_SCRIPT_PYTHON=...
+# The interpreter the tests run scripts/*.py with: Debian's, which has the python3-yaml the
+# scripts import (scripts/debian-packages.txt), not whichever python3 is first on PATH; another
+# with -DLAYLEARN_SCRIPT_PYTHON=...
 if(EXISTS /usr/bin/python3)
   set(laylearn_script_python_default /usr/bin/python3)
 else()
   set(laylearn_script_python_default python3)
 endif()
 set(LAYLEARN_SCRIPT_PYTHON "${laylearn_script_python_default}" CACHE STRING
-    "The Python the tests run scripts/*.py with (it needs PyYAML and SciPy)")
+    "The Python the tests run scripts/*.py with (it needs PyYAML)")
 set(laylearn_script_python "${LAYLEARN_SCRIPT_PYTHON}")
 
 # One test executable per room, each from the *_test.cpp files in tests/<room>/.

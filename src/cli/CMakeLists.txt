@@ -12,6 +12,7 @@ add_executable(laylearn
   robot_serve_command.cpp
   run_command.cpp
   shared_options.cpp
+  stats_command.cpp
   version_command.cpp
   video_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,5 +1,5 @@
-// scripts/t_interval.py, the scripts' 95% t-intervals, against src/core/stats.hpp's rule: one t
-// quantile for the whole project, whichever language computes the interval.
+// scripts/t_interval.py, the scripts' 95% intervals, against src/core/stats.hpp's: the script
+// takes them from `laylearn stats`, so one rule and one t quantile serve the whole project.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,10 +12,13 @@
 namespace laylearn {
 namespace {
 
-// Runs Python code with scripts/ on the import path; its stdout.
+// scripts/ on the import path and the program under test as the one the script asks.
+const std::string kPrelude = "import os, sys; os.environ['LAYLEARN'] = '" LAYLEARN_BINARY
+                             "'; sys.path.insert(0, '" LAYLEARN_SOURCE_DIR "/scripts'); ";
+
+// Runs Python code after kPrelude; its stdout.
 std::string python(const std::string& code) {
-  const auto run = testing::run_python(
-      "import sys; sys.path.insert(0, '" LAYLEARN_SOURCE_DIR "/scripts'); " + code);
+  const auto run = testing::run_python(kPrelude + code);
   EXPECT_EQ(run.status, 0) << code;
   return run.out;
 }
@@ -25,7 +28,7 @@ TEST(TIntervalScript, QuantilesAreTheCoreOnesForEveryDegreeOfFreedom) {
   for (const int df : {1, 4, 11, 23, 99}) {
     const double py = std::stod(
         python("from t_interval import t95; print(repr(t95(" + std::to_string(df) + ")))"));
-    EXPECT_NEAR(py, student_t_quantile(0.975, df), 1e-9) << "df " << df;
+    EXPECT_EQ(py, student_t_quantile(0.975, df)) << "df " << df;
   }
   // The hand-checkable values: t(0.975, 4) = 2.7764, t(0.975, 11) = 2.2010 (not 2.228, df 10's).
   EXPECT_NEAR(student_t_quantile(0.975, 11), 2.2010, 1e-4);
@@ -40,14 +43,34 @@ TEST(TIntervalScript, MeanIntervalIsTheCoreOne) {
   ASSERT_TRUE(core.ci95.has_value());
   double m = 0, lo = 0, hi = 0;
   ASSERT_EQ(std::sscanf(out.c_str(), "%lf %lf %lf", &m, &lo, &hi), 3) << out;
-  EXPECT_NEAR(m, core.mean, 1e-12);
-  EXPECT_NEAR(lo, core.ci95->first, 1e-12);
-  EXPECT_NEAR(hi, core.ci95->second, 1e-12);
+  EXPECT_EQ(m, core.mean);
+  EXPECT_EQ(lo, core.ci95->first);
+  EXPECT_EQ(hi, core.ci95->second);
+  // One sample: the mean, and an interval of no width.
+  EXPECT_EQ(python("from t_interval import mean_ci95; print(mean_ci95([2.5]))"),
+            "(2.5, [2.5, 2.5])\n");
+}
+
+TEST(TIntervalScript, WilsonIsTheCoreOne) {
+  const std::string out = python(
+      "from t_interval import wilson95; lo, hi = wilson95(7, 12); print(repr(lo), repr(hi))");
+  double lo = 0, hi = 0;
+  ASSERT_EQ(std::sscanf(out.c_str(), "%lf %lf", &lo, &hi), 2) << out;
+  const auto core = wilson_interval(7, 12);
+  EXPECT_EQ(lo, core.first);
+  EXPECT_EQ(hi, core.second);
+}
+
+TEST(TIntervalScript, SaysWhichProgramItLacks) {
+  const auto run = testing::run_python(
+      "import os, sys; os.environ['LAYLEARN'] = '/nonexistent/laylearn'; sys.path.insert(0, "
+      "'" LAYLEARN_SOURCE_DIR
+      "/scripts'); from t_interval import mean_ci95; mean_ci95([1.0, 2.0])");
+  EXPECT_EQ(run.status, 2);
 }
 
 TEST(TIntervalScript, RefusesNoDegreesOfFreedom) {
-  const auto run = testing::run_python("import sys; sys.path.insert(0, '" LAYLEARN_SOURCE_DIR
-                                       "/scripts'); from t_interval import t95; t95(0)");
+  const auto run = testing::run_python(kPrelude + "from t_interval import t95; t95(0)");
   EXPECT_NE(run.status, 0);
 }
 
