@@ -11,8 +11,12 @@
 //   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
+#include <numeric>
+#include <span>
 #include <vector>
 
 #include "core/config_node.hpp"
@@ -244,15 +248,55 @@ std::vector<EvalJob> first_batch(const ParameterSpace& space, int t, bool includ
   return jobs;
 }
 
+// The robot time of the longest-running robot when jobs of these lengths go, in the order given,
+// each to the robot that is free first (as the evaluator hands them out).
+double makespan(const std::vector<double>& lengths, int robots) {
+  std::vector<double> busy(static_cast<std::size_t>(robots), 0.0);
+  for (const double l : lengths) *std::min_element(busy.begin(), busy.end()) += l;
+  return *std::max_element(busy.begin(), busy.end());
+}
+
+// Counters: robot_s, the real-time factor, and the speed-up over one robot that the batch's job
+// lengths allow at best (robot time over the makespan, every robot stepping at the same rate):
+// `order_bound` with the jobs handed out in order, `longest_first_bound` longest first; with one
+// robot, `two_robot_wall_bound`: the same in-order bound for two robots on the jobs' wall times.
 void iteration(benchmark::State& state, const Task& task, const std::vector<EvalJob>& jobs) {
-  ThreadEvaluator evaluator(task, static_cast<int>(state.range(0)));
+  const int robots = static_cast<int>(state.range(0));
+  ThreadEvaluator evaluator(task, robots);
   double robot_s = 0;
+  std::vector<double> lengths, walls;
   for (auto _ : state) {
-    const auto results = evaluator.evaluate(jobs, nullptr);
-    for (const auto& r : results) robot_s += r.robot_seconds;
+    std::vector<EvalResult> results;
+    walls.clear();
+    if (robots == 1) {  // one job at a time, so each job's wall time is known too
+      for (const EvalJob& job : jobs) {
+        const auto start = std::chrono::steady_clock::now();
+        results.push_back(evaluator.evaluate(std::span(&job, 1), nullptr).at(0));
+        walls.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      }
+    } else {
+      results = evaluator.evaluate(jobs, nullptr);
+    }
+    lengths.clear();
+    for (const auto& r : results) {
+      robot_s += r.robot_seconds;
+      lengths.push_back(r.robot_seconds);
+    }
   }
+  // With one robot: the speed-up two robots could reach at best on these jobs' wall times, in
+  // order.
+  if (!walls.empty())
+    state.counters["two_robot_wall_bound"] =
+        std::accumulate(walls.begin(), walls.end(), 0.0) / makespan(walls, 2);
   state.counters["robot_s"] = robot_s / static_cast<double>(state.iterations());
   state.counters["real_time_factor"] = benchmark::Counter(robot_s, benchmark::Counter::kIsRate);
+  const double total = std::accumulate(lengths.begin(), lengths.end(), 0.0);
+  state.counters["order_bound"] = total / makespan(lengths, robots);
+  std::vector<double> sorted = lengths;
+  std::sort(sorted.begin(), sorted.end(), std::greater<>());
+  state.counters["longest_first_bound"] = total / makespan(sorted, robots);
+  state.counters["longest_job_s"] = sorted.empty() ? 0.0 : sorted.front();
 }
 
 // Gait layer: t = 15 perturbations of 3 traversals each (Kohl & Stone).
