@@ -4,6 +4,7 @@ add_executable(laylearn
   acquisition_command.cpp
   backend_options.cpp
   compare_command.cpp
+  evaluate_command.cpp
   gait_command.cpp
   learn_command.cpp
   report_command.cpp

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   laylearn::cli::add_acquisition_commands(app);
   laylearn::cli::add_reproduce_command(app);
   laylearn::cli::add_replay_commands(app);
+  laylearn::cli::add_evaluate_command(app);
   laylearn::cli::add_stats_command(app);
   // The resumable commands stop cleanly on SIGINT, SIGTERM and SIGHUP (docs/reliability.md); the
   // others, `robot serve` among them, keep the default (a robot process is ended by its program).

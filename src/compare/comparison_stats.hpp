@@ -9,7 +9,8 @@
 
 namespace laylearn {
 
-// Named apart from report/statistics.hpp's Interval: one program links both.
+// An interval's bounds alone (core/stats.hpp's Interval also names its method), as the
+// comparison's files give them.
 struct Bounds95 {
   double lo = 0, hi = 0;
   bool operator==(const Bounds95&) const = default;

@@ -108,6 +108,12 @@ bool ParameterSpace::contains(const Policy& p) const {
   return true;
 }
 
+nlohmann::ordered_json ParameterSpace::to_ordered_json(const Policy& p) const {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < size(); ++i) j[dims_[i].name] = p[static_cast<Eigen::Index>(i)];
+  return j;
+}
+
 nlohmann::json ParameterSpace::to_json(const Policy& p) const {
   nlohmann::json j = nlohmann::json::object();
   for (std::size_t i = 0; i < size(); ++i) j[dims_[i].name] = p[static_cast<Eigen::Index>(i)];

@@ -51,6 +51,8 @@ class ParameterSpace {
   // {name: value} for logs and policy files, and back. from_json/policy_from_config demand every name,
   // refuse unknown ones and values outside the bounds.
   nlohmann::json to_json(const Policy& p) const;
+  // The same in the space's order (for output a person reads).
+  nlohmann::ordered_json to_ordered_json(const Policy& p) const;
   Policy from_json(const nlohmann::json& j, const std::string& source) const;
   Policy policy_from_config(const ConfigNode& map) const;
 

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <utility>
 
 namespace laylearn {
@@ -31,5 +32,21 @@ struct MeanT95 {
   std::optional<std::pair<double, double>> ci95;
 };
 MeanT95 mean_t95(std::span<const double> values);
+
+// An interval with the rule that made it, for the report and a task's summary.
+struct Interval {
+  double lo = 0, hi = 0;
+  std::string method;  // "wilson" or "t"
+};
+
+// Wilson score interval for k successes in n > 0 trials at z = kZ95; std::invalid_argument
+// otherwise.
+Interval wilson95(long k, long n);
+// mean_t95's interval; none for fewer than two values.
+std::optional<Interval> t_interval95(std::span<const double> values);
+bool all_binary(std::span<const double> values);  // every value exactly 0 or 1
+// The interval for the mean of `values`: Wilson when `binary` (success / failure trials), t
+// otherwise (none for fewer than two values); none for no values.
+std::optional<Interval> interval95(std::span<const double> values, bool binary);
 
 }  // namespace laylearn

@@ -62,6 +62,12 @@ class Task {
   // The range of one trial's value where the task declares one (a success is 1, a failure 0):
   // a robot's reply outside it is refused as a fault (eval/trial_check.hpp). None by default.
   virtual std::optional<ValueRange> trial_value_range() const { return std::nullopt; }
+  // What a set of this task's trials came to, as `laylearn evaluate` prints it (docs/evaluator.md,
+  // "Measuring any task"). The default: {"trials", "score" (aggregate()), "score_unit",
+  // "mean_value" and its "ci95" ({"lo", "hi", "method"}: Wilson's when every value is 0 or 1,
+  // Student's t otherwise; null for fewer than two values), "robot_seconds"}. A task adds what it
+  // knows about its trials under its own name (ball_acquisition: captures near a wall, falls...).
+  virtual nlohmann::ordered_json summarise(std::span<const TrialOutcome> trials) const;
 };
 
 // Builds a task from a config's task node (its name and settings), the layer's space and the

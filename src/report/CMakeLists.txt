@@ -81,7 +81,6 @@ add_library(laylearn_report
   report_json.cpp
   report_markdown.cpp
   run_reader.cpp
-  statistics.cpp
   subprocess.cpp
   trace.cpp
   video.cpp)

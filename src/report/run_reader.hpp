@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "report/statistics.hpp"
+#include "core/stats.hpp"
 
 namespace laylearn {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/format.hpp"
-#include "report/statistics.hpp"
+#include "core/stats.hpp"
 
 namespace laylearn {
 namespace {
@@ -91,7 +91,7 @@ struct Repeated {
 Repeated repeated(const Numbers& n, const std::vector<std::string>& roles) {
   Repeated r;
   for (const std::string& role : roles) r.rates.push_back(n.rate(role).value());
-  r.mean = laylearn::mean(r.rates);
+  r.mean = mean_of(r.rates);
   r.ci = t_interval95(r.rates);
   // A rate lies in [0, 1]; with few evaluations the t-interval would reach past either end.
   if (r.ci) {

@@ -8,10 +8,11 @@
 #include <utility>
 #include <vector>
 
-#include "core/format.hpp"
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "robot/gait_file.hpp"
+#include "tasks/acquisition_summary.hpp"
 #include "tasks/acquisition_worker.hpp"
 
 namespace laylearn {
@@ -43,6 +44,12 @@ BallAcquisition::BallAcquisition(ParameterSpace space, BallAcquisitionSettings s
     }
   }
   if (!model_->has_ball()) throw InputError("the scene " + model_->path() + " has no ball");
+}
+
+nlohmann::ordered_json BallAcquisition::summarise(std::span<const TrialOutcome> trials) const {
+  nlohmann::ordered_json j = Task::summarise(trials);
+  j["ball_acquisition"] = AcquisitionSummary::of(trials).to_json();
+  return j;
 }
 
 std::unique_ptr<Worker> BallAcquisition::make_worker() const {

@@ -66,6 +66,8 @@ class BallAcquisition final : public Task {
   const ParameterSpace& space() const override { return space_; }
   std::string score_unit() const override { return "success rate"; }
   std::optional<ValueRange> trial_value_range() const override { return ValueRange{0, 1}; }
+  // Task::summarise's fields, then "ball_acquisition": AcquisitionSummary's JSON.
+  nlohmann::ordered_json summarise(std::span<const TrialOutcome> trials) const override;
   std::unique_ptr<Worker> make_worker() const override;
 
   const BallAcquisitionSettings& settings() const { return settings_; }

@@ -14,6 +14,7 @@
 #include "robot/pose_filter.hpp"
 #include "robot/robot.hpp"
 #include "robot/walk_engine.hpp"
+#include "tasks/traversal_summary.hpp"
 #include "tasks/traversal_trace.hpp"
 
 namespace laylearn {
@@ -248,6 +249,13 @@ std::unique_ptr<Task> make_gait_traversal(const ConfigNode& node, const Paramete
   } catch (const std::invalid_argument& e) {
     node.fail("a space holding the 12 gait parameters (docs/gait.md)", e.what());
   }
+}
+
+nlohmann::ordered_json GaitTraversalTask::summarise(std::span<const TrialOutcome> trials) const {
+  nlohmann::ordered_json j = Task::summarise(trials);
+  const TraversalSummary sum = TraversalSummary::of(trials);
+  j["gait_traversal"] = {{"speeds_mm_s", sum.speeds_mm_s}, {"falls", sum.falls}};
+  return j;
 }
 
 std::unique_ptr<Worker> GaitTraversalTask::make_worker() const {

@@ -40,6 +40,8 @@ class GaitTraversalTask final : public Task {
   std::string name() const override { return "gait_traversal"; }
   const ParameterSpace& space() const override { return space_; }
   std::string score_unit() const override { return "mm/s"; }
+  // Task::summarise's fields, then "gait_traversal": {"speeds_mm_s" (in trial order), "falls"}.
+  nlohmann::ordered_json summarise(std::span<const TrialOutcome> trials) const override;
   std::unique_ptr<Worker> make_worker() const override;
   const TraversalSettings& settings() const { return settings_; }
   // With tracing on, every evaluation leaves its JSONL trace in traces() (docs/report.md,

@@ -314,6 +314,16 @@ class ReopenedTask final : public Task {
   std::optional<ValueRange> trial_value_range() const override {
     return prototype_->trial_value_range();
   }
+  // The task's own summary with this score and unit, and each concurrent lower task's summary
+  // of the lower trials attached to these.
+  nlohmann::ordered_json summarise(std::span<const TrialOutcome> trials) const override {
+    nlohmann::ordered_json j = prototype_->summarise(trials);
+    j["score"] = aggregate(trials);
+    j["score_unit"] = score_unit();
+    for (const LowerScore& l : scores_)
+      j["concurrent"][l.setting] = l.task->summarise(l.attached(trials));
+    return j;
+  }
 
  private:
   InnerRecipe recipe_;

@@ -1,7 +1,7 @@
 // Every command that measures goes through the backend the user chose (eval/measurement.hpp):
-// `acquisition evaluate`, `gait traverse`, `compare` and `reproduce` on the command backend (each
-// robot a `laylearn robot serve` process) print and write byte for byte what they do on threads,
-// and what cannot cross a process (a trace) is refused on it, with status 2.
+// `evaluate`, `acquisition evaluate`, `gait traverse`, `compare` and `reproduce` on the command
+// backend (each robot a `laylearn robot serve` process) print and write byte for byte what they do
+// on threads, and what cannot cross a process (a trace) is refused on it, with status 2.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -78,6 +78,15 @@ TEST_F(MeasuringBackends, AcquisitionEvaluateAndGaitTraverseAreTheSameOnRobotPro
            "traverse");
   EXPECT_NE(gt.out.find("speed_mm_s_mean"), std::string::npos) << gt.out;
   EXPECT_EQ(gc.out, gt.out);
+}
+
+TEST_F(MeasuringBackends, EvaluateIsTheSameOnRobotProcesses) {
+  const std::string quadratic = write("q.yaml", kQuadratic).string();
+  const auto [t, c] = both({"evaluate", quadratic, "--trials", "9", "--seed", "3", "--json",
+                            "--trials-out", (dir_ / "trials.jsonl").string()},
+                           "evaluate");
+  EXPECT_NE(t.out.find("\"trials\":9"), std::string::npos) << t.out;
+  EXPECT_EQ(c.out, t.out);
 }
 
 TEST_F(MeasuringBackends, CompareAndReproduceAreTheSameOnRobotProcesses) {

@@ -209,6 +209,13 @@ TEST_F(ReopenedTaskTest, AConcurrentTaskScoresTheLowerPolicyInItsOwnTaskToo) {
   EXPECT_DOUBLE_EQ(t->aggregate(got), inner->aggregate(upper) + 0.5 * own_task->aggregate(lower));
   EXPECT_EQ(t->score_unit(),
             inner->score_unit() + " + 0.5 x " + own_task->score_unit() + " (lower)");
+  // Its summary: the inner task's, with this score and unit, and the lower task's own summary
+  // of the attached trials.
+  const nlohmann::ordered_json sum = t->summarise(got);
+  EXPECT_EQ(sum["score"].get<double>(), t->aggregate(got));
+  EXPECT_EQ(sum["score_unit"], t->score_unit());
+  EXPECT_EQ(sum["mean_value"].get<double>(), inner->summarise(upper)["mean_value"].get<double>());
+  EXPECT_EQ(sum["concurrent"]["lower"], own_task->summarise(lower));
   // The lower space may be a file beside the config; neither or both is refused.
   std::ofstream(dir_ / "lower-space.yaml") << lower_space << "\n";
   const auto from_file = task(

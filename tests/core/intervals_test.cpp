@@ -1,4 +1,4 @@
-#include "report/statistics.hpp"
+#include "core/stats.hpp"
 
 #include <gtest/gtest.h>
 
