@@ -10,6 +10,7 @@
 
 #include "../layered/run_fixture.hpp"
 #include "run_program.hpp"
+#include "small_quadratic.hpp"
 
 namespace laylearn {
 namespace {
@@ -23,16 +24,7 @@ const std::string kMisbehaving = kSource + "/tests/eval/data/misbehaving_robot.p
 const std::string kDriver = kSource + "/scripts/physical_robot_driver.py";
 
 // 5 iterations x 6 policies x 2 trials; the final evaluation adds 2.
-const char* kQuadratic = R"(layer: q
-seed: 3
-task: {name: noisy_quadratic, optimum: {x: 3, y: -2}, noise_sd: 1, seconds_per_trial: 0.25}
-space:
-  - {name: x, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}
-  - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
-learner: {name: policy_gradient, policies_per_iteration: 6, include_base: false}
-trials_per_policy: 2
-budget: {iterations: 5}
-)";
+const std::string kQuadratic = testing::small_quadratic(3, "{iterations: 5}");
 
 const char* kBernoulli = R"(seed: 11
 task: {name: bernoulli, optimum: {a: 1.5, b: -0.5}, width: {a: 2, b: 3}, p_min: 0.05, p_max: 0.95}
@@ -127,7 +119,7 @@ TEST_F(Backends, ThreadsCommandAndMpiGiveByteIdenticalIterationLogs) {
 }
 
 TEST_F(Backends, ThePythonDriverSkeletonServesTheBenchmarkTasksBitForBit) {
-  for (const char* text : {kQuadratic, kBernoulli}) {
+  for (const std::string& text : {kQuadratic, std::string(kBernoulli)}) {
     const std::string name = text == kQuadratic ? "q" : "b";
     const auto cfg = write(name + ".yaml", text).string();
     ASSERT_EQ(learn(cfg, name + "-threads", {}).status, 0);

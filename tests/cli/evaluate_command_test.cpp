@@ -12,6 +12,7 @@
 #include "../layered/run_fixture.hpp"
 #include "core/stats.hpp"
 #include "run_program.hpp"
+#include "small_quadratic.hpp"
 #include "tiny_reproduction.hpp"
 
 namespace laylearn {
@@ -21,17 +22,7 @@ using testing::configs;
 using testing::Finished;
 using testing::run_program;
 
-const char* kQuadratic = R"(layer: q
-seed: 5
-task: {name: noisy_quadratic, optimum: {x: 3, y: -2}, noise_sd: 1, seconds_per_trial: 0.25}
-space:
-  - {name: x, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}
-  - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
-learner: {name: policy_gradient, policies_per_iteration: 6, include_base: false}
-trials_per_policy: 2
-budget: {trials: 24}
-final_trials: 2
-)";
+const std::string kQuadratic = testing::small_quadratic(5, "{trials: 24}", 2);
 
 class EvaluateCommand : public testing::TempDirTest {
  protected:

@@ -9,6 +9,7 @@
 
 #include "../layered/run_fixture.hpp"
 #include "run_program.hpp"
+#include "small_quadratic.hpp"
 #include "tiny_reproduction.hpp"
 
 namespace laylearn {
@@ -20,17 +21,7 @@ using testing::run_program;
 
 // 60 trials of learning on a noisy quadratic (5 iterations of the policy gradient, 2 of random
 // search); 4 final trials.
-const char* kQuadratic = R"(layer: q
-seed: 5
-task: {name: noisy_quadratic, optimum: {x: 3, y: -2}, noise_sd: 1, seconds_per_trial: 0.25}
-space:
-  - {name: x, unit: mm, initial: 0, increment: 0.5, lower: -10, upper: 10}
-  - {name: y, unit: deg, initial: 0, increment: 0.5, lower: -10, upper: 10}
-learner: {name: policy_gradient, policies_per_iteration: 6, include_base: false}
-trials_per_policy: 2
-budget: {trials: 60}
-final_trials: 4
-)";
+const std::string kQuadratic = testing::small_quadratic(5, "{trials: 60}", 4);
 
 class MeasuringBackends : public testing::TempDirTest {
  protected:
