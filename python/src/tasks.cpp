@@ -301,6 +301,15 @@ void bind_tasks(py::module_& m) {
            "A list of trial lists, in the order given, the same whatever the number of robots.")
       .def("score", &PyTask::score, py::arg("trials"),
            "The task's score of a policy's trials (the mean value by default)")
+      .def(
+          "summarise",
+          [](const PyTask& t, const std::vector<TrialOutcome>& trials) {
+            return from_json(t.task().summarise(trials));
+          },
+          py::arg("trials"),
+          "What the trials came to, as `laylearn evaluate --json` gives it (Task::summarise): "
+          "trials, score, score_unit, mean_value, ci95 {lo, hi, method} or None, robot_seconds, "
+          "and what the task adds under its own name")
       .def_property_readonly("name", [](const PyTask& t) { return t.task().name(); })
       .def_property_readonly("score_unit", [](const PyTask& t) { return t.task().score_unit(); })
       .def_property_readonly("space", [](const PyTask& t) { return t.task().space(); })

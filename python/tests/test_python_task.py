@@ -127,6 +127,10 @@ def test_a_python_task_through_make_task():
     assert a == task.evaluate(space.initial, 4, laylearn.Seed(11))
     assert len(a) == 4 and a[0].detail["distance"] == pytest.approx(81 / 9.81)
     assert task.score(a) == pytest.approx(np.mean([t.value for t in a]))
+    summary = task.summarise(a)
+    assert list(summary)[:3] == ["trials", "score", "score_unit"] and summary["trials"] == 4
+    assert summary["score"] == task.score(a) and summary["ci95"]["method"] == "t"
+    assert summary["ci95"]["lo"] < summary["mean_value"] < summary["ci95"]["hi"]
 
 
 def test_the_gil_is_released_while_cpp_trials_run(tmp_path):
