@@ -1,4 +1,4 @@
-// laylearn evaluate CONFIG|RUN_DIR [--policy FILE] --trials N [--seed K] [--robots R]
+// laylearn evaluate CONFIG [--policy FILE] [--gait FILE] --trials N [--seed K] [--robots R]
 //                  [--trials-out FILE] [--json] [--backend threads|command|mpi ...]
 // Any layer's policy on fresh trials, whatever its task (a shipped one, or one a program
 // registered): the trials split into the layer's own evaluations, run on the backend chosen, and
@@ -22,6 +22,7 @@
 #include "core/policy_file.hpp"
 #include "eval/measurement.hpp"
 #include "runs/learn_config.hpp"
+#include "runs/learning_run.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn::cli {
@@ -29,7 +30,7 @@ namespace {
 
 struct EvaluateOptions {
   std::string config;
-  std::optional<std::string> policy, trials_out;
+  std::optional<std::string> policy, gait, trials_out;
   int trials = 0;
   std::optional<int> robots;
   std::uint64_t seed = 1;
@@ -39,54 +40,31 @@ struct EvaluateOptions {
 
 namespace fs = std::filesystem;
 
-// CONFIG, or RUN_DIR's config.yaml; the policy: --policy, else RUN_DIR's result.yaml, else the
-// space's initial policy.
-struct Target {
-  fs::path config;
-  std::optional<fs::path> policy;
-  std::string policy_name;  // for the progress and summary lines
-};
-
-Target target(const EvaluateOptions& o) {
-  Target t;
-  if (fs::is_directory(o.config)) {
-    t.config = fs::path(o.config) / "config.yaml";
-    if (!fs::is_regular_file(t.config))
-      throw InputError("", "CONFIG", "a learn config or a run directory with its config.yaml",
-                       quote_input(o.config, 300) + ", a directory without one");
-    const fs::path result = fs::path(o.config) / "result.yaml";
-    if (!o.policy) {
-      if (!fs::is_regular_file(result))
-        throw InputError(
-            "", "--policy", "a policy file, or a finished run (its result.yaml)",
-            quote_input(o.config, 300) + ", a run without result.yaml, and no --policy");
-      t.policy = result;
-    }
-  } else {
-    if (!fs::is_regular_file(o.config))
-      throw InputError("", "CONFIG", "a learn config or a run directory",
-                       quote_input(o.config, 300) + ", which does not exist");
-    t.config = o.config;
-  }
-  if (o.policy) t.policy = *o.policy;
-  t.policy_name = t.policy ? t.policy->string() : "the initial policy";
-  return t;
-}
-
 void evaluate(const EvaluateOptions& o) {
   // Everything is read and checked before any trial runs.
-  const Target where = target(o);
-  LearnConfig config = read_learn_config(where.config);
-  const Policy policy = where.policy ? read_policy_file(where.policy->string(), config.space)
-                                     : config.space.initial();
+  if (!fs::is_regular_file(o.config))
+    throw InputError("", "CONFIG", "a learn config file",
+                     quote_input(o.config, 300) + ", which does not exist");
+  if (o.gait && !fs::is_regular_file(*o.gait))
+    throw InputError("", "--gait", "an existing gait file",
+                     quote_input(*o.gait, 300) + ", which does not exist");
+  // The config as `learn` resolves it: --gait replaces the task's gait, --robots and --backend
+  // the config's.
+  LearnRequest request;
+  request.config = o.config;
+  request.gait = o.gait;
+  request.robots = o.robots;
+  request.backend = o.backend;
+  const LearnConfig config = resolve_learn_request(request);
+  const Policy policy =
+      o.policy ? read_policy_file(*o.policy, config.space) : config.space.initial();
+  const std::string policy_name = o.policy ? *o.policy : "the initial policy";
   if (o.trials_out) {
     const fs::path folder = fs::absolute(*o.trials_out).parent_path();
     if (!fs::is_directory(folder))
       throw InputError("", "--trials-out", "a file in an existing folder",
                        quote_input(*o.trials_out, 300) + ", whose folder does not exist");
   }
-  const BackendConfig backend = apply_backend_override(config.backend, o.backend);
-  const int robots = o.robots ? *o.robots : config.robots;
   const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
 
   // Evaluations of the layer's own size (trials_per_policy), seeded by their index, so the trials
@@ -94,7 +72,8 @@ void evaluate(const EvaluateOptions& o) {
   const int block = config.trials_per_policy;
   const std::vector<EvalJob> jobs =
       fresh_trial_jobs(policy, o.trials, block, Seed(o.seed).child("evaluate"));
-  MeasuringRobots measuring(*task, backend, config.task, config.dir(), robots, &std::cerr);
+  MeasuringRobots measuring(*task, config.backend, config.task, config.dir(), config.robots,
+                            &std::cerr);
   std::vector<int> finished(jobs.size(), 0);
   std::size_t evaluations_done = 0;
   long trials_done = 0;
@@ -135,7 +114,7 @@ void evaluate(const EvaluateOptions& o) {
     std::cout << summary.dump() << std::endl;
     return;
   }
-  std::cout << config.layer << " (" << task->name() << "), " << where.policy_name << ": score "
+  std::cout << config.layer << " (" << task->name() << "), " << policy_name << ": score "
             << fmt_sig(summary["score"].get<double>(), 6) << " " << task->score_unit();
   if (!summary["ci95"].is_null()) {
     const auto& ci = summary["ci95"];
@@ -154,16 +133,17 @@ void evaluate(const EvaluateOptions& o) {
 void add_evaluate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "evaluate",
-      "Measure any layer's policy on fresh trials: a learn config (or a run directory) "
-      "names the task, and the task sums the trials up (docs/evaluator.md)");
+      "Measure any layer's policy on fresh trials: a learn config names the task, and the "
+      "task sums the trials up (docs/evaluator.md)");
+
   auto o = std::make_shared<EvaluateOptions>();
-  cmd->add_option("config", o->config,
-                  "A learn config (docs/configs.md), or a run directory: its config.yaml, and its "
-                  "result.yaml as the policy")
+  cmd->add_option("config", o->config, "A learn config (docs/configs.md): the task and its space")
       ->required();
   cmd->add_option(
       "--policy", o->policy,
-      "The policy file (default: the run's result.yaml, or the space's initial policy)");
+      "The policy file, e.g. a run's result.yaml (default: the space's initial policy)");
+  cmd->add_option("--gait", o->gait,
+                  "Replaces the task's gait setting, as for learn (e.g. a stack's learned gait)");
   cmd->add_option("--trials", o->trials,
                   "Number of fresh trials, run as evaluations of the config's trials_per_policy")
       ->required()

@@ -1,6 +1,6 @@
 // `laylearn evaluate`: any layer's policy on fresh trials, summed up as its task declares
 // (Task::summarise): the summary against the trials it came from, the same trials for any number
-// of robots, a run directory measured through its result, ball acquisition's summary equal to
+// of robots, a learned result measured, ball acquisition's summary (on another gait) equal to
 // `acquisition evaluate`'s, and bad input refused with status 2 before any trial runs.
 #include <gtest/gtest.h>
 
@@ -77,15 +77,15 @@ TEST_F(EvaluateCommand, TheSameTrialsForAnyNumberOfRobots) {
   EXPECT_NE(one.err.find("evaluation 4/4: 7/7 trials"), std::string::npos) << one.err;
 }
 
-TEST_F(EvaluateCommand, ARunDirectoryIsMeasuredThroughItsResult) {
+TEST_F(EvaluateCommand, ALearnedResultIsMeasuredThroughPolicy) {
   const std::string config = write("q.yaml", kQuadratic).string();
   const auto run = dir_ / "run";
   ASSERT_EQ(program({"learn", config, "--out", run.string()}, "learn").status, 0);
-  const auto from_dir = evaluate({run.string(), "--trials", "4"}, "dir");
-  const auto from_file =
-      evaluate({config, "--policy", (run / "result.yaml").string(), "--trials", "4"}, "file");
-  EXPECT_EQ(from_dir, from_file);
-  EXPECT_NE(from_dir["policy"], nlohmann::json({{"x", 0.0}, {"y", 0.0}}));  // it learned
+  const auto j =
+      evaluate({config, "--policy", (run / "result.yaml").string(), "--trials", "4"}, "learned");
+  const auto initial = evaluate({config, "--trials", "4"}, "initial");
+  EXPECT_NE(j["policy"], initial["policy"]);  // it learned
+  EXPECT_GT(j["score"].get<double>(), initial["score"].get<double>());
 }
 
 TEST_F(EvaluateCommand, BallAcquisitionSumsUpAsAcquisitionEvaluate) {
@@ -112,9 +112,6 @@ TEST_F(EvaluateCommand, GaitTraversalListsItsSpeeds) {
 
 TEST_F(EvaluateCommand, BadInputIsRefusedWithStatusTwoBeforeAnyTrial) {
   const std::string config = write("q.yaml", kQuadratic).string();
-  std::filesystem::create_directories(dir_ / "empty");
-  std::filesystem::create_directories(dir_ / "unfinished");
-  write("unfinished/config.yaml", kQuadratic);
   write("partial.yaml", "x: 1\n");
   const auto refused = [&](const std::vector<std::string>& args, const std::string& says) {
     std::vector<std::string> a{"evaluate"};
@@ -126,8 +123,11 @@ TEST_F(EvaluateCommand, BadInputIsRefusedWithStatusTwoBeforeAnyTrial) {
     EXPECT_EQ(f.err.find("evaluation 1/"), std::string::npos) << f.err;
   };
   refused({(dir_ / "missing.yaml").string(), "--trials", "2"}, "which does not exist");
-  refused({(dir_ / "empty").string(), "--trials", "2"}, "a directory without one");
-  refused({(dir_ / "unfinished").string(), "--trials", "2"}, "a run without result.yaml");
+  refused({dir_.string(), "--trials", "2"}, "a learn config file");
+  refused({config, "--gait", configs("gait-initial.yaml"), "--trials", "2"},
+          "a task with a gait setting for --gait");
+  refused({configs("acquisition.yaml"), "--gait", (dir_ / "nogait.yaml").string(), "--trials", "2"},
+          "an existing gait file");
   refused({config, "--policy", (dir_ / "partial.yaml").string(), "--trials", "2"}, "partial.yaml");
   refused({config, "--trials", "0"}, "--trials");
   refused({config, "--trials", "2", "--trials-out", (dir_ / "no" / "t.jsonl").string()},
