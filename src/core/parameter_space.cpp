@@ -181,4 +181,16 @@ nlohmann::json ParameterSpace::to_json() const {
 
 bool ParameterSpace::operator==(const ParameterSpace& o) const { return to_json() == o.to_json(); }
 
+ConfigNode space_setting(const ConfigNode& parent, const std::filesystem::path& dir,
+                         const std::string& neither) {
+  const auto inline_space = parent.get("space");
+  const auto space_file = parent.get("space_file");
+  if (inline_space && space_file) space_file->fail("either space or space_file, not both", "both");
+  if (inline_space) return *inline_space;
+  if (!space_file) parent.fail(neither, "neither");
+  return ConfigNode::load_file(
+      space_file->as_existing_file(dir, "an existing parameter space file (relative to the config)")
+          .string());
+}
+
 }  // namespace laylearn

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,5 +67,11 @@ class ParameterSpace {
  private:
   std::vector<Dimension> dims_;
 };
+
+// The list of dimensions a config gives under `parent`, as `space:` (inline) or `space_file:` (a
+// file, relative to `dir`): exactly one of the two, else an InputError (`neither`: what the error
+// for neither says was expected).
+ConfigNode space_setting(const ConfigNode& parent, const std::filesystem::path& dir,
+                         const std::string& neither);
 
 }  // namespace laylearn

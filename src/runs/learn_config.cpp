@@ -17,19 +17,6 @@ int bounded_int(const ConfigNode& node, std::int64_t lo, std::int64_t hi) {
   return static_cast<int>(v);
 }
 
-ParameterSpace read_space(const ConfigNode& root, const std::filesystem::path& dir) {
-  const auto inline_space = root.get("space");
-  const auto space_file = root.get("space_file");
-  if (inline_space && space_file) {
-    space_file->fail("either space or space_file, not both", "both");
-  }
-  if (inline_space) return ParameterSpace::from_config(*inline_space);
-  if (!space_file) root.fail("a key 'space' (a list of dimensions) or 'space_file'", "neither");
-  const std::filesystem::path p = space_file->as_existing_file(
-      dir, "an existing parameter space file (relative to the config)");
-  return ParameterSpace::from_config(ConfigNode::load_file(p.string()));
-}
-
 YAML::Node scalar(const std::string& s) { return YAML::Node(s); }
 
 YAML::Node json_scalar(const nlohmann::json& v) {
@@ -72,7 +59,8 @@ std::string diff(const YAML::Node& a, const YAML::Node& b, const std::string& pa
 void read_layer_settings(const ConfigNode& root, LearnConfig& c) {
   c.task = root.at("task");
   c.task.expect_map();
-  c.space = read_space(root, c.dir());
+  c.space = ParameterSpace::from_config(
+      space_setting(root, c.dir(), "a key 'space' (a list of dimensions) or 'space_file'"));
   read_learning_settings(root, c);
 }
 

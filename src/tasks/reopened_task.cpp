@@ -179,17 +179,8 @@ std::vector<LowerScore> read_lower_scores(const ConfigNode& node,
     // The lower task on the lower layer's space; a candidate's lower policy is the lower policy
     // the task is handed, in that space's order, with the re-opened parameters at its values.
     // `space:` inline, or `space_file:` (relative to the config), as a learn config gives its own.
-    if (entry.has("space") == entry.has("space_file")) {
-      entry.fail("one of space (a list of dimensions) or space_file: the lower layer's space",
-                 entry.has("space") ? "both" : "neither");
-    }
-    const ConfigNode space_node =
-        entry.has("space") ? entry.at("space")
-                           : ConfigNode::load_file(entry.at("space_file")
-                                                       .as_existing_file(dir, "an existing parameter "
-                                                                              "space file (relative "
-                                                                              "to the config)")
-                                                       .string());
+    const ConfigNode space_node = space_setting(
+        entry, dir, "one of space (a list of dimensions) or space_file: the lower layer's space");
     ParameterSpace lower_space = ParameterSpace::from_config(space_node);
     std::vector<double> values;
     for (std::size_t k = 0; k < lower_space.size(); ++k) {
