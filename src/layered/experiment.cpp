@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -379,6 +380,38 @@ class TempFolder {
   fs::path path_;
 };
 
+// Called while handling `err`, thrown by building `layer`'s task on the stand-in results: a
+// complaint about a stand-in is about the lower layer's result the task is handed, so it is
+// rethrown naming the layer in the experiment file and what it uses, not the temporary file.
+// Any other complaint is rethrown as it is.
+[[noreturn]] void blame_lower_layer(const InputError& err, const Layer& layer,
+                                    const fs::path& stand_ins) {
+  const fs::path file = err.file();
+  if (file.empty() || file.parent_path() != stand_ins) throw;
+  const std::string lower = file.stem().string();
+  std::string setting;
+  for (const LayerUse& u : layer.uses) {
+    if (u.layer == lower) setting = u.setting;
+  }
+  // The complaint without its "FILE:LINE: " prefix.
+  std::string detail = err.what();
+  const std::string prefix = file.string() + ":";
+  if (detail.starts_with(prefix)) {
+    std::size_t at = prefix.size();
+    while (at < detail.size() && std::isdigit(static_cast<unsigned char>(detail[at])) != 0) ++at;
+    if (at > prefix.size() && detail.compare(at, 1, ":") == 0) ++at;  // the line
+    while (at < detail.size() && detail[at] == ' ') ++at;
+    detail.erase(0, at);
+  }
+  const ConfigNode& task = layer.config.task;
+  std::string where = task.file();
+  if (task.line() >= 0) where += ":" + std::to_string(task.line() + 1);
+  throw InputError(where + ": layer '" + layer.name + "' (task " + task.at("name").as_string() +
+                   ") cannot take the result of layer '" + lower + "' as its '" + setting +
+                   "' (checked before any learning, on layer '" + lower +
+                   "''s initial policy): " + detail);
+}
+
 // Re-opened or refined parameters as the resolved experiment lists them.
 YAML::Node parameters_yaml(const std::vector<Dimension>& dims) {
   YAML::Node parameters(YAML::NodeType::Sequence);
@@ -565,9 +598,16 @@ YAML::Node check_experiment(const Experiment& e) {
   YAML::Node layers(YAML::NodeType::Sequence);
   for (const Layer& layer : e.layers) {
     const Seed seed = Seed(e.seed).child(layer.name);
-    const LearnConfig c = with_inputs(layer, results);
+    const auto [c, task] = [&] {
+      try {
+        LearnConfig config = with_inputs(layer, results);
+        auto built = make_task(config.task, config.space, config.dir());
+        return std::pair{std::move(config), std::move(built)};
+      } catch (const InputError& err) {
+        blame_lower_layer(err, layer, stand_ins.path());
+      }
+    }();
     const auto learner = make_learner(c.learner, c.space, seed.child("learner"));
-    const auto task = make_task(c.task, c.space, c.dir());
     // What the layers above will be handed in its place until it has learned; a refine layer
     // hands up the lower layer's result, refined.
     const fs::path stand_in = stand_ins.path() / (layer.name + ".yaml");

@@ -231,6 +231,28 @@ TEST_F(Stack, RefusesABadGraphBeforeAnyWorkNamingTheKey) {
   }
 }
 
+TEST_F(Stack, RefusesALowerResultTheUpperTaskCannotTakeNamingBothLayersNotATemporaryFile) {
+  // Ball acquisition takes a gait; the base layer learns a quadratic's (a, b). The check builds
+  // every task before any learning, on the lower layers' initial policies standing in.
+  std::string text = testing::two_layer_experiment();
+  const std::string from = text.substr(text.find("    task: {name: shifted_quadratic"));
+  text.replace(text.find(from), from.size(),
+               "    task: {name: ball_acquisition}\n"
+               "    space_file: " LAYLEARN_SOURCE_DIR
+               "/configs/acquisition-space.yaml\n"
+               "    learner: {name: policy_gradient}\n"
+               "    trials_per_policy: 12\n"
+               "    budget: {trials: 24}\n");
+  const std::string message = error_of(text);
+  ASSERT_FALSE(message.empty()) << "a quadratic's policy was accepted as a gait";
+  for (const std::string part :
+       {"bad.yaml:", "layer 'top' (task ball_acquisition) cannot take the result of layer 'base'",
+        "as its 'gait'", "key 'policy.a'", "found the unknown key 'a'"}) {
+    EXPECT_NE(message.find(part), std::string::npos) << part << " not in: " << message;
+  }
+  EXPECT_EQ(message.find("laylearn-check"), std::string::npos) << message;
+}
+
 TEST_F(Stack, RefusesACycleNamingIt) {
   // Two layers of a task that takes a lower result, each using the other.
   std::string text = testing::two_layer_experiment();
