@@ -4,27 +4,36 @@
 
 namespace laylearn {
 namespace {
-std::string format(const std::string& file, const std::string& key, const std::string& expected,
-                   const std::string& found, int line) {
-  // The parts quote input: each is cut and escaped, so no message carries a whole file or raw
-  // control characters (the callers quote values as excerpts already; this is the last guard).
+// The parts quote input: each is cut and escaped, so no message carries a whole file or raw
+// control characters (the callers quote values as excerpts already; this is the last guard).
+std::string place(const std::string& file, int line) {
   std::string where = file.empty() ? std::string("<input>") : excerpt(file, 1000);
   if (line >= 0) where += ":" + std::to_string(line + 1);
-  std::string out = where + ": ";
+  return where;
+}
+
+std::string complaint_of(const std::string& key, const std::string& expected,
+                         const std::string& found) {
+  std::string out;
   if (!key.empty()) out += "key '" + excerpt(key, 160) + "': ";
   out += "expected " + excerpt(expected, 1000) + ", found " + excerpt(found, 600);
   return out;
+}
+
+std::string cut(const std::string& message) {
+  return message.size() > 2000 ? message.substr(0, 2000) + "..." : message;
 }
 }  // namespace
 
 InputError::InputError(std::string file, std::string key, std::string expected, std::string found,
                        int line)
-    : std::runtime_error(format(file, key, expected, found, line)),
+    : std::runtime_error(place(file, line) + ": " + complaint_of(key, expected, found)),
       file_(std::move(file)),
       key_(std::move(key)),
+      complaint_(complaint_of(key_, expected, found)),
       line_(line) {}
 
 InputError::InputError(const std::string& message)
-    : std::runtime_error(message.size() > 2000 ? message.substr(0, 2000) + "..." : message) {}
+    : std::runtime_error(cut(message)), complaint_(cut(message)) {}
 
 }  // namespace laylearn

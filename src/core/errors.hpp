@@ -20,9 +20,12 @@ class InputError : public std::runtime_error {
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
   int line() const { return line_; }
+  // The message without its "FILE:LINE: " place (all of it for a message formatted by the
+  // caller), for a caller that tells the user the place in other words.
+  const std::string& complaint() const { return complaint_; }
 
  private:
-  std::string file_, key_;
+  std::string file_, key_, complaint_;
   int line_ = -1;
 };
 

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -393,23 +392,13 @@ class TempFolder {
   for (const LayerUse& u : layer.uses) {
     if (u.layer == lower) setting = u.setting;
   }
-  // The complaint without its "FILE:LINE: " prefix.
-  std::string detail = err.what();
-  const std::string prefix = file.string() + ":";
-  if (detail.starts_with(prefix)) {
-    std::size_t at = prefix.size();
-    while (at < detail.size() && std::isdigit(static_cast<unsigned char>(detail[at])) != 0) ++at;
-    if (at > prefix.size() && detail.compare(at, 1, ":") == 0) ++at;  // the line
-    while (at < detail.size() && detail[at] == ' ') ++at;
-    detail.erase(0, at);
-  }
   const ConfigNode& task = layer.config.task;
   std::string where = task.file();
   if (task.line() >= 0) where += ":" + std::to_string(task.line() + 1);
   throw InputError(where + ": layer '" + layer.name + "' (task " + task.at("name").as_string() +
                    ") cannot take the result of layer '" + lower + "' as its '" + setting +
                    "' (checked before any learning, on layer '" + lower +
-                   "''s initial policy): " + detail);
+                   "''s initial policy): " + err.complaint());
 }
 
 // Re-opened or refined parameters as the resolved experiment lists them.

@@ -53,6 +53,17 @@ TEST(Excerpt, AnInputErrorNeverCarriesAWholeValue) {
   EXPECT_LT(std::string(InputError(std::string(10000, 'm')).what()).size(), 2100u);
 }
 
+TEST(Excerpt, AnInputErrorsComplaintIsItsMessageWithoutThePlace) {
+  const InputError e("/tmp/a.yaml", "policy.x", "one of the keys {a, b}", "the unknown key 'x'", 1);
+  EXPECT_STREQ(e.what(),
+               "/tmp/a.yaml:2: key 'policy.x': expected one of the keys {a, b}, found the unknown "
+               "key 'x'");
+  EXPECT_EQ(e.complaint(),
+            "key 'policy.x': expected one of the keys {a, b}, found the unknown key 'x'");
+  EXPECT_EQ(InputError("", "", "a file", "nothing").complaint(), "expected a file, found nothing");
+  EXPECT_EQ(InputError("cannot open x.yaml").complaint(), "cannot open x.yaml");
+}
+
 TEST(MarkdownText, HtmlAndMarkdownMarksAreEscapedAndPlainNamesKept) {
   EXPECT_EQ(markdown_text("gait_A mm/s x-1.5"), "gait_A mm/s x-1.5");
   EXPECT_EQ(markdown_text("<script>alert(1)</script>"), "&lt;script&gt;alert(1)&lt;/script&gt;");
