@@ -4,10 +4,14 @@
      - timestep 2 ms: the 8 ms servo frame is 4 steps, a 33.3 ms camera frame about 17; a ball
        at 5 m/s moves 1 cm a step against 10 cm walls, so it cannot pass through them.
      - elliptic friction cones: the ball's rolling friction (condim 6) is bounded by the cone.
+     - sparse Jacobian: the same equations as the dense one (MuJoCo 2.2's "auto" chooses dense
+       below 60 degrees of freedom; this scene has 28) in a cheaper layout, 7-13% off a step
+       here; it changes only the rounding, validated on the statistics in docs/performance.md
+       ("The sparse Jacobian").
      - angles in degrees, as the facts and configs are written. -->
 <mujoco model="ers7_field">
   <compiler angle="degree" autolimits="true" meshdir="." texturedir="."/>
-  <option timestep="0.002" cone="elliptic" integrator="Euler" gravity="0 0 -9.81"/>
+  <option timestep="0.002" cone="elliptic" integrator="Euler" gravity="0 0 -9.81" jacobian="sparse"/>
   <size nconmax="400" njmax="2000"/>
   <visual>
     <global offwidth="1280" offheight="960" azimuth="120" elevation="-30"/>
