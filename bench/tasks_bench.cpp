@@ -4,7 +4,9 @@
 // And what the project adds to the physics (docs/performance.md): a real acquisition trial and
 // a real traversal on the learned gait, each run through its task (BM_*ThroughTask) and its
 // recorded frames replayed through bare mj_step from the same states (BM_*BareSteps, which
-// checks that every frame's replay ends in the next recorded state, bit for bit). And one
+// checks that every frame's replay ends in the next recorded state, bit for bit), and the same
+// states stepped with the dense Jacobian the scene used before its sparse one
+// (BM_*BareStepsDenseJacobian: what the sparse layout saves a step). And one
 // learning iteration of each layer of configs/paper.yaml (the policy gradient's first batch) on 1
 // and 2 robots (BM_*Iteration, one run each: they take minutes). Run:
 //   build/release/bench/tasks_bench --benchmark_repetitions=5
@@ -176,9 +178,18 @@ void step_breakdown(benchmark::State& state, const mjModel* m, mjData* d, const 
   state.counters["narrowphase_per_step"] = static_cast<double>(g_passed) / steps;
 }
 
-void replay(benchmark::State& state, const Recorded& r, const Task& task) {
+// `jacobian`: the scene's own option (-1) or another (mjJAC_DENSE: the layout models/scene.xml
+// used before it chose the sparse one; docs/performance.md, "The sparse Jacobian"). With another
+// layout the replay steps the same states in another rounding, so frames_not_reproduced counts
+// the frames whose bits differ.
+void replay(benchmark::State& state, const Recorded& r, const Task& task, int jacobian = -1) {
   auto model = RobotModel::load(default_scene_path());
-  const mjModel* m = model->model();
+  mjModel* own = nullptr;
+  if (jacobian >= 0) {
+    own = mj_copyModel(nullptr, model->model());
+    own->opt.jacobian = jacobian;
+  }
+  const mjModel* m = own != nullptr ? own : model->model();
   mjData* d = mj_makeData(m);
   (void)task;
   // Every frame replayed from its recorded state must end in the next recorded state (frames
@@ -199,12 +210,19 @@ void replay(benchmark::State& state, const Recorded& r, const Task& task) {
   steps_counters(state, r, m->opt.timestep);
   step_breakdown(state, m, d, r);
   mj_deleteData(d);
+  if (own != nullptr) mj_deleteModel(own);
 }
 
 void BM_AcquisitionTrialsBareSteps(benchmark::State& state) {
   replay(state, acquisition_recording(), acquisition_on_learned_gait());
 }
 BENCHMARK(BM_AcquisitionTrialsBareSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same states stepped with the dense Jacobian: what the scene's sparse one saves a step.
+void BM_AcquisitionTrialsBareStepsDenseJacobian(benchmark::State& state) {
+  replay(state, acquisition_recording(), acquisition_on_learned_gait(), mjJAC_DENSE);
+}
+BENCHMARK(BM_AcquisitionTrialsBareStepsDenseJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_AcquisitionTrialsThroughTask(benchmark::State& state) {
   const Recorded& r = acquisition_recording();
@@ -221,6 +239,11 @@ void BM_TraversalsBareSteps(benchmark::State& state) {
   replay(state, traversal_recording(), traversal());
 }
 BENCHMARK(BM_TraversalsBareSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_TraversalsBareStepsDenseJacobian(benchmark::State& state) {
+  replay(state, traversal_recording(), traversal(), mjJAC_DENSE);
+}
+BENCHMARK(BM_TraversalsBareStepsDenseJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_TraversalsThroughTask(benchmark::State& state) {
   const Recorded& r = traversal_recording();
