@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.3729421038940988
+  front_locus_x: 1.439713056308098
+  front_locus_y: 2.8707198080286638
+  rear_locus_height: 1.8334072262397538
+  rear_locus_x: -0.11331375800465585
+  rear_locus_y: -3.333908148709629
+  locus_length: 6.710674608307209
+  skew_multiplier: 0.5350589837498712
+  front_body_height: 11.978024644837745
+  rear_body_height: 9.889597446493541
+  locus_time: 0.3874044768463171
+  ground_fraction: 0.3953582404531331
+task: "gait_traversal"
+layer: "gait_A"
+learner: "policy_gradient"
+score: 400.66758914737505
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11840.884000000282
+seed: 1

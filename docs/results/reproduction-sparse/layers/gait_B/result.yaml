@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.3764737260394155
+  front_locus_x: 0.4129613600046041
+  front_locus_y: 2.096054910817497
+  rear_locus_height: 1.6707693848843044
+  rear_locus_x: 0.4815822346542901
+  rear_locus_y: -2.468076514194177
+  locus_length: 6.81829306962345
+  skew_multiplier: 0.6271085622858232
+  front_body_height: 12.440919677850317
+  rear_body_height: 10.276865467752431
+  locus_time: 0.35531941356060426
+  ground_fraction: 0.45159879892677024
+task: "gait_traversal"
+layer: "gait_B"
+learner: "policy_gradient"
+score: 411.4439128775224
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 12080.948000000606
+seed: 1

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.6854362108020746
+  front_locus_x: 0.7695310693089336
+  front_locus_y: 2.259518648292024
+  rear_locus_height: 3.4863909276537837
+  rear_locus_x: 1.556256081027488
+  rear_locus_y: -2.706960062854295
+  locus_length: 7.273553276003832
+  skew_multiplier: 0.23475119849701834
+  front_body_height: 11.306675381277072
+  rear_body_height: 12.600384956002554
+  locus_time: 0.37958038891425117
+  ground_fraction: 0.433294047220529
+task: "gait_traversal"
+layer: "gait_C"
+learner: "policy_gradient"
+score: 412.3823960030173
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 12318.516000000109
+seed: 1

@@ -1,0 +1,26 @@
+set terminal svg size 720,440 noenhanced font 'sans,12' background rgb 'white'
+set output '/work/measure/jac/repro-sparse/plots/acquisition_A.svg'
+set title 'layer acquisition_A: ball_acquisition learned by policy_gradient'
+set xlabel 'iteration'
+set ylabel 'success rate'
+set grid
+set key outside bottom center horizontal
+set offsets 0.5, 0.5, 0, 0
+set yrange [0:1]
+$s0 << EOD
+1 0 2.7755575615628914e-17 0.24249400665524085
+2 0.4166666666666667 0.19326031365875668 0.6804886874504503
+3 0.3333333333333333 0.13812009109121315 0.6093779111272004
+4 0.4166666666666667 0.19326031365875668 0.6804886874504503
+5 0.5833333333333334 0.31951131254954973 0.8067396863412435
+6 0.8333333333333334 0.5519691377470267 0.9530348578161462
+7 0.9166666666666666 0.646120088858883 0.9851349055950829
+8 0.75 0.4676946650664343 0.9110583316059452
+9 0.8333333333333334 0.5519691377470267 0.9530348578161462
+10 0.8333333333333334 0.5519691377470267 0.9530348578161462
+EOD
+$s1 << EOD
+11 0.92 0.8500189229905127 0.9589065385156194
+EOD
+plot $s0 using 1:2:3:4 with yerrorlines pointtype 7 pointsize 0.8 linewidth 1.5 title 'score of each iteration''s base policy (Wilson 95% bars)', \
+     $s1 using 1:2:3:4 with yerrorbars pointtype 7 pointsize 0.8 linewidth 1.5 title 'learned policy, 100 fresh trials (95% bar)'
