@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.9596792584542864
+  front_locus_x: 1.6207177441674003
+  front_locus_y: 2.185376012021281
+  rear_locus_height: 0.8635954795371679
+  rear_locus_x: 0.3871973322044118
+  rear_locus_y: -1.9886297803146118
+  locus_length: 6.186949101357819
+  skew_multiplier: 0.4037750025448315
+  front_body_height: 11.424898748044397
+  rear_body_height: 10.926942173483036
+  locus_time: 0.42041976102829376
+  ground_fraction: 0.3962479569546844
+task: "gait_traversal"
+layer: "gait_A"
+learner: "policy_gradient"
+score: 320.2909919382704
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 14210.156000001292
+seed: 2

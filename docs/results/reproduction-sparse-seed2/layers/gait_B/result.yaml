@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.2633713133746203
+  front_locus_x: 0.45284571413199276
+  front_locus_y: 2.178414744863019
+  rear_locus_height: 0.5
+  rear_locus_x: 1.3520232759646735
+  rear_locus_y: -3.29238655595477
+  locus_length: 7.676491923836516
+  skew_multiplier: 0.4298224197428187
+  front_body_height: 12.095055590139964
+  rear_body_height: 11.25174130144653
+  locus_time: 0.4118829333198201
+  ground_fraction: 0.48399017940546846
+task: "gait_traversal"
+layer: "gait_B"
+learner: "policy_gradient"
+score: 372.9113834432954
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11989.91600000044
+seed: 2

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.78661219145182
+  front_locus_x: 0.38001507072368534
+  front_locus_y: 0.2376259385201341
+  rear_locus_height: 1.376612706798361
+  rear_locus_x: 1.4518027864538545
+  rear_locus_y: -3.0507206938315634
+  locus_length: 7.995552740342365
+  skew_multiplier: 0.2636486039017227
+  front_body_height: 13
+  rear_body_height: 11.835975024060204
+  locus_time: 0.39744112393750614
+  ground_fraction: 0.4208319461486604
+task: "gait_traversal"
+layer: "gait_C"
+learner: "policy_gradient"
+score: 438.6074928213958
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 12130.208000000463
+seed: 2
