@@ -4,14 +4,9 @@
 
 namespace laylearn {
 namespace {
-// The parts quote input: each is cut and escaped, so no message carries a whole file or raw
-// control characters (the callers quote values as excerpts already; this is the last guard).
-std::string place(const std::string& file, int line) {
-  std::string where = file.empty() ? std::string("<input>") : excerpt(file, 1000);
-  if (line >= 0) where += ":" + std::to_string(line + 1);
-  return where;
-}
-
+// The parts quote input (input_place below too): each is cut and escaped, so no message carries a
+// whole file or raw control characters (the callers quote values as excerpts already; this is the
+// last guard).
 std::string complaint_of(const std::string& key, const std::string& expected,
                          const std::string& found) {
   std::string out;
@@ -25,12 +20,21 @@ std::string cut(const std::string& message) {
 }
 }  // namespace
 
+std::string input_place(const std::string& file, int line) {
+  std::string where = file.empty() ? std::string("<input>") : excerpt(file, 1000);
+  if (line >= 0) where += ":" + std::to_string(line + 1);
+  return where;
+}
+
 InputError::InputError(std::string file, std::string key, std::string expected, std::string found,
                        int line)
-    : std::runtime_error(place(file, line) + ": " + complaint_of(key, expected, found)),
+    : InputError(file, key, line, Complaint{complaint_of(key, expected, found)}) {}
+
+InputError::InputError(std::string file, std::string key, int line, Complaint complaint)
+    : std::runtime_error(input_place(file, line) + ": " + complaint.text),
       file_(std::move(file)),
       key_(std::move(key)),
-      complaint_(complaint_of(key_, expected, found)),
+      complaint_(std::move(complaint.text)),
       line_(line) {}
 
 InputError::InputError(const std::string& message)

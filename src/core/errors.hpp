@@ -25,9 +25,18 @@ class InputError : public std::runtime_error {
   const std::string& complaint() const { return complaint_; }
 
  private:
+  struct Complaint {
+    std::string text;
+  };
+  InputError(std::string file, std::string key, int line, Complaint complaint);
+
   std::string file_, key_, complaint_;
   int line_ = -1;
 };
+
+// Where a message's input is: "FILE:LINE" (LINE 1-based; a 0-based line below 0 means unknown,
+// and an empty file is "<input>"), the file name cut as every message's parts are.
+std::string input_place(const std::string& file, int line);
 
 // The exit status for bad input, used by every command.
 inline constexpr int kExitBadInput = 2;

@@ -393,11 +393,9 @@ class TempFolder {
     if (u.layer == lower) setting = u.setting;
   }
   const ConfigNode& task = layer.config.task;
-  std::string where = task.file();
-  if (task.line() >= 0) where += ":" + std::to_string(task.line() + 1);
-  throw InputError(where + ": layer '" + layer.name + "' (task " + task.at("name").as_string() +
-                   ") cannot take the result of layer '" + lower + "' as its '" + setting +
-                   "' (checked before any learning, on layer '" + lower +
+  throw InputError(input_place(task.file(), task.line()) + ": layer '" + layer.name + "' (task " +
+                   task.at("name").as_string() + ") cannot take the result of layer '" + lower +
+                   "' as its '" + setting + "' (checked before any learning, on layer '" + lower +
                    "''s initial policy): " + err.complaint());
 }
 
