@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <numeric>
 #include <span>
 #include <vector>
@@ -182,16 +183,16 @@ void step_breakdown(benchmark::State& state, const mjModel* m, mjData* d, const 
 // used before it chose the sparse one; docs/performance.md, "The sparse Jacobian"). With another
 // layout the replay steps the same states in another rounding, so frames_not_reproduced counts
 // the frames whose bits differ.
-void replay(benchmark::State& state, const Recorded& r, const Task& task, int jacobian = -1) {
+void replay(benchmark::State& state, const Recorded& r, int jacobian = -1) {
   auto model = RobotModel::load(default_scene_path());
-  mjModel* own = nullptr;
+  std::unique_ptr<mjModel, decltype(&mj_deleteModel)> own(nullptr, &mj_deleteModel);
   if (jacobian >= 0) {
-    own = mj_copyModel(nullptr, model->model());
+    own.reset(mj_copyModel(nullptr, model->model()));
     own->opt.jacobian = jacobian;
   }
-  const mjModel* m = own != nullptr ? own : model->model();
-  mjData* d = mj_makeData(m);
-  (void)task;
+  const mjModel* m = own != nullptr ? own.get() : model->model();
+  std::unique_ptr<mjData, decltype(&mj_deleteData)> data(mj_makeData(m), &mj_deleteData);
+  mjData* d = data.get();
   // Every frame replayed from its recorded state must end in the next recorded state (frames
   // where the task reset the robot, a new placement or a fall, excepted: they are few).
   long mismatches = 0;
@@ -209,18 +210,16 @@ void replay(benchmark::State& state, const Recorded& r, const Task& task, int ja
   state.counters["frames_not_reproduced"] = static_cast<double>(mismatches);
   steps_counters(state, r, m->opt.timestep);
   step_breakdown(state, m, d, r);
-  mj_deleteData(d);
-  if (own != nullptr) mj_deleteModel(own);
 }
 
 void BM_AcquisitionTrialsBareSteps(benchmark::State& state) {
-  replay(state, acquisition_recording(), acquisition_on_learned_gait());
+  replay(state, acquisition_recording());
 }
 BENCHMARK(BM_AcquisitionTrialsBareSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same states stepped with the dense Jacobian: what the scene's sparse one saves a step.
 void BM_AcquisitionTrialsBareStepsDenseJacobian(benchmark::State& state) {
-  replay(state, acquisition_recording(), acquisition_on_learned_gait(), mjJAC_DENSE);
+  replay(state, acquisition_recording(), mjJAC_DENSE);
 }
 BENCHMARK(BM_AcquisitionTrialsBareStepsDenseJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -235,13 +234,11 @@ void BM_AcquisitionTrialsThroughTask(benchmark::State& state) {
 }
 BENCHMARK(BM_AcquisitionTrialsThroughTask)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_TraversalsBareSteps(benchmark::State& state) {
-  replay(state, traversal_recording(), traversal());
-}
+void BM_TraversalsBareSteps(benchmark::State& state) { replay(state, traversal_recording()); }
 BENCHMARK(BM_TraversalsBareSteps)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_TraversalsBareStepsDenseJacobian(benchmark::State& state) {
-  replay(state, traversal_recording(), traversal(), mjJAC_DENSE);
+  replay(state, traversal_recording(), mjJAC_DENSE);
 }
 BENCHMARK(BM_TraversalsBareStepsDenseJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
 
