@@ -80,6 +80,9 @@ TEST_F(MeasuringBackends, EvaluateIsTheSameOnRobotProcesses) {
   EXPECT_EQ(c.out, t.out);
 }
 
+// Not under the sanitize preset (CMakePresets.json): there it took 61 s, and the robot processes'
+// code it runs is the code the tests above run; compare and reproduce run under the sanitizers in
+// their own commands' tests.
 TEST_F(MeasuringBackends, CompareAndReproduceAreTheSameOnRobotProcesses) {
   const std::string quadratic = write("q.yaml", kQuadratic).string();
   both({"compare", quadratic, "--learners", "policy_gradient,random_search", "--seeds", "2"},

@@ -75,6 +75,8 @@ TEST_P(Converges, OnTheNoisySphere) {
   }
 }
 
+// Not under the sanitize preset for bayes_opt (CMakePresets.json): there it took 49 s, the longest
+// test, and it runs the same Gaussian-process code as OnTheNoisySphere/bayes_opt on more points.
 TEST_P(Converges, OnBinaryRewards) {
   const auto& e = GetParam();
   for (std::uint64_t seed : {1, 2, 3}) {
