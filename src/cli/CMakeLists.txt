@@ -14,6 +14,7 @@ add_executable(laylearn
   run_command.cpp
   shared_options.cpp
   stats_command.cpp
+  trials_out.cpp
   version_command.cpp
   video_command.cpp)
 target_include_directories(laylearn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

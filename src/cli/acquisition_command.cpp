@@ -15,6 +15,7 @@
 #include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/shared_options.hpp"
+#include "cli/trials_out.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config_node.hpp"
 #include "core/errors.hpp"
@@ -75,14 +76,7 @@ void evaluate(const EvaluateOptions& o) {
     capture = ConfigNode::load_file(*o.capture);
     read_capture_settings(*capture);  // checked here, so that the error names the file
   }
-  if (o.trials_out) {
-    const std::filesystem::path folder =
-        std::filesystem::absolute(*o.trials_out).parent_path();
-    if (!std::filesystem::is_directory(folder)) {
-      throw InputError("", "--trials-out", "a file in an existing folder",
-                       quote_input(*o.trials_out, 300) + ", whose folder does not exist");
-    }
-  }
+  check_trials_out(o.trials_out);
   const BackendConfig backend = apply_backend_override(BackendConfig{}, o.backend);
   if (o.trace && backend.kind != BackendKind::threads) {
     throw InputError("", "--trace", "the threads backend (traces are recorded in this process)",
@@ -134,23 +128,8 @@ void evaluate(const EvaluateOptions& o) {
   const std::vector<EvalResult> results = robots.measure(jobs, progress);
 
   AcquisitionSummary summary;
-  std::string trial_lines;
-  for (std::size_t e = 0; e < results.size(); ++e) {
-    const EvalResult& r = results[e];
-    for (std::size_t k = 0; k < r.trials.size(); ++k) {
-      const TrialOutcome& t = r.trials[k];
-      if (o.trials_out) {
-        nlohmann::ordered_json line;
-        line["evaluation"] = e;
-        line["trial"] = k;
-        line["success"] = t.value > 0.5;
-        line["robot_seconds"] = t.robot_seconds;
-        for (auto it = t.detail.begin(); it != t.detail.end(); ++it) line[it.key()] = it.value();
-        trial_lines += line.dump() + "\n";
-      }
-      summary.add(t);
-    }
-  }
+  for (const EvalResult& r : results)
+    for (const TrialOutcome& t : r.trials) summary.add(t);
   if (o.trace) {
     // Trials are numbered across the whole run (evaluation j holds trials 12 j ...), so a trace
     // of several evaluations names each trial once.
@@ -161,7 +140,8 @@ void evaluate(const EvaluateOptions& o) {
     if (!trace_out) throw std::runtime_error("could not write " + trace_tmp.string());
     std::filesystem::rename(trace_tmp, *o.trace);
   }
-  if (o.trials_out) write_file_atomically(*o.trials_out, trial_lines);
+  if (o.trials_out)
+    write_file_atomically(*o.trials_out, trial_lines(results, TrialValue::success));
   if (o.json) {
     std::cout << summary.to_json().dump() << std::endl;
   } else {

@@ -15,6 +15,7 @@
 #include "cli/backend_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/shared_options.hpp"
+#include "cli/trials_out.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
@@ -59,12 +60,7 @@ void evaluate(const EvaluateOptions& o) {
   const Policy policy =
       o.policy ? read_policy_file(*o.policy, config.space) : config.space.initial();
   const std::string policy_name = o.policy ? *o.policy : "the initial policy";
-  if (o.trials_out) {
-    const fs::path folder = fs::absolute(*o.trials_out).parent_path();
-    if (!fs::is_directory(folder))
-      throw InputError("", "--trials-out", "a file in an existing folder",
-                       quote_input(*o.trials_out, 300) + ", whose folder does not exist");
-  }
+  check_trials_out(o.trials_out);
   const std::unique_ptr<Task> task = make_task(config.task, config.space, config.dir());
 
   // Evaluations of the layer's own size (trials_per_policy), seeded by their index, so the trials
@@ -86,22 +82,7 @@ void evaluate(const EvaluateOptions& o) {
   const std::vector<EvalResult> results = measuring.measure(jobs, progress);
   const std::vector<TrialOutcome> trials = all_trials(results);
 
-  if (o.trials_out) {
-    std::string lines;
-    for (std::size_t e = 0; e < results.size(); ++e) {
-      for (std::size_t k = 0; k < results[e].trials.size(); ++k) {
-        const TrialOutcome& t = results[e].trials[k];
-        nlohmann::ordered_json line;
-        line["evaluation"] = e;
-        line["trial"] = k;
-        line["value"] = t.value;
-        line["robot_seconds"] = t.robot_seconds;
-        for (auto it = t.detail.begin(); it != t.detail.end(); ++it) line[it.key()] = it.value();
-        lines += line.dump() + "\n";
-      }
-    }
-    write_file_atomically(*o.trials_out, lines);
-  }
+  if (o.trials_out) write_file_atomically(*o.trials_out, trial_lines(results, TrialValue::number));
   nlohmann::ordered_json summary;
   summary["layer"] = config.layer;
   summary["task"] = task->name();
