@@ -27,6 +27,7 @@
 #include "eval/evaluator.hpp"
 #include "robot/contact_filter.hpp"
 #include "robot/frame_recording.hpp"
+#include "robot/model.hpp"
 #include "tasks/gait_traversal.hpp"
 #include "core/policy_file.hpp"
 #include "robot/gait_file.hpp"
@@ -103,12 +104,13 @@ struct Recorded {
   int substeps = 0;
 };
 
-// One evaluation of `trials` trials, every control frame's state recorded.
+// One evaluation of `trials` trials, every control frame's state recorded, with the physics
+// steps a frame takes on the scene the replay steps (the tasks here run on that scene).
 Recorded record(const Task& task, const Policy& p, int trials, Seed seed) {
   auto worker = task.make_worker();
   FrameRecording recording;
   worker->evaluate(p, trials, seed, nullptr);
-  return {recording.frames(), 4};
+  return {recording.frames(), RobotModel::load(default_scene_path())->frame_substeps()};
 }
 
 const Recorded& acquisition_recording() {
