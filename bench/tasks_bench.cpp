@@ -254,6 +254,18 @@ void BM_TraversalsThroughTask(benchmark::State& state) {
 }
 BENCHMARK(BM_TraversalsThroughTask)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// What a worker costs to make (the scene loaded and compiled, the robot, ball and behaviour
+// built): once per robot and evaluation batch in RobotPool, once per robot in ThreadEvaluator.
+void BM_MakeWorker(benchmark::State& state, const Task& (*task)()) {
+  for (auto _ : state) benchmark::DoNotOptimize(task().make_worker());
+}
+BENCHMARK_CAPTURE(BM_MakeWorker, acquisition, &acquisition_on_learned_gait)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_MakeWorker, traversal, &traversal)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // --- One learning iteration of each layer of configs/paper.yaml, on 1 and 2 robots ------------
 
 // The batch the policy gradient asks for first from `space`'s initial policy: t policies (the

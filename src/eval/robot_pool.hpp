@@ -1,17 +1,20 @@
 // R robots shared by evaluations that run at the same time: the independent layers of a stack,
 // the reproduction's stacks and its evaluations (docs/evaluator.md, "A shared pool"). Each
 // robot thread takes the next waiting job of any caller, longest first (the job with the most
-// trials), and runs it on a worker its task makes for that job, so a job's result depends on
-// the job alone (Worker::evaluate is a pure function of policy, trials and seed), whatever ran
-// where, before or beside it. One slow evaluation no longer leaves the other robots idle while
-// other work is waiting.
+// trials), and runs it on the worker it made for that caller's batch (made at the batch's first
+// job on that robot, reused for its next ones, destroyed on that robot once the batch has
+// returned), so a job's result depends on the job alone (Worker::evaluate is a pure function of
+// policy, trials and seed), whatever ran where, before or beside it. One slow evaluation no
+// longer leaves the other robots idle while other work is waiting.
 #pragma once
 
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <span>
 #include <thread>
 #include <vector>
@@ -46,6 +49,8 @@ class RobotPool {
   std::mutex m_;
   std::condition_variable work_;
   std::deque<Pending> queue_;  // kept ordered: most trials first, then first come
+  std::uint64_t batches_started_ = 0;
+  std::set<std::uint64_t> live_;  // the ids of the batches not yet returned
   bool shutdown_ = false;
   std::vector<std::thread> threads_;
 };

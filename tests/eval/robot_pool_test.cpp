@@ -1,6 +1,7 @@
 // RobotPool (eval/robot_pool.hpp): robots shared by evaluations that run at once give every job
 // the result it gets alone, run the longest waiting job first, keep every robot busy while any
-// caller has work waiting, and keep one caller's failure its own.
+// caller has work waiting, keep one caller's failure its own, and make a worker per robot and
+// batch, not per job.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,12 +26,20 @@ class CountingTask final : public Task {
   std::string score_unit() const override { return "units"; }
   std::unique_ptr<Worker> make_worker() const override { return std::make_unique<W>(*this); }
   mutable std::atomic<int> running{0}, most_at_once{0};
+  // Workers made, destroyed, and destroyed on another thread than the one that made them.
+  mutable std::atomic<int> made{0}, destroyed{0}, destroyed_elsewhere{0};
   int rendezvous = 0;  // a job waits (up to 10 s) until this many jobs run at once
 
  private:
   class W final : public Worker {
    public:
-    explicit W(const CountingTask& t) : t_(t) {}
+    explicit W(const CountingTask& t) : t_(t) { ++t_.made; }
+    ~W() override {
+      ++t_.destroyed;
+      if (std::this_thread::get_id() != maker_) ++t_.destroyed_elsewhere;
+    }
+    W(const W&) = delete;
+    W& operator=(const W&) = delete;
     std::vector<TrialOutcome> evaluate(const Policy& p, int trials, const Seed& seed,
                                        const TrialCallback& cb) override {
       const int now = ++t_.running;
@@ -58,6 +67,7 @@ class CountingTask final : public Task {
 
    private:
     const CountingTask& t_;
+    const std::thread::id maker_ = std::this_thread::get_id();
   };
   ParameterSpace space_{{{"x", "", 0, 1, -100, 100}, {"sleep_ms", "", 0, 1, 0, 1000}}};
 };
@@ -86,6 +96,24 @@ TEST(RobotPool, GivesTheResultsOfTheThreadEvaluatorWhateverTheRobots) {
     EXPECT_EQ(values(got), expected) << robots << " robots";
     EXPECT_DOUBLE_EQ(got[3].robot_seconds, 1.5);
   }
+}
+
+// A worker is made at a batch's first job on a robot and runs that batch's next jobs there (a
+// model load per robot and batch, not per job), and is destroyed on the robot that made it.
+TEST(RobotPool, MakesAWorkerPerRobotAndBatchAndDestroysItWhereItWasMade) {
+  CountingTask task;
+  {
+    RobotPool pool(2);
+    pool.evaluate(task, jobs(9, 1), nullptr);
+    EXPECT_GE(task.made.load(), 1);
+    EXPECT_LE(task.made.load(), 2) << "9 jobs on 2 robots";
+    const int first = task.made.load();
+    pool.evaluate(task, jobs(9, 1), nullptr);  // another batch: its own workers
+    EXPECT_GE(task.made.load(), first + 1);
+    EXPECT_LE(task.made.load(), first + 2);
+  }
+  EXPECT_EQ(task.destroyed.load(), task.made.load()) << "none left when the pool is gone";
+  EXPECT_EQ(task.destroyed_elsewhere.load(), 0);
 }
 
 TEST(RobotPool, CallersAtOnceGetTheirOwnResultsAndShareTheRobots) {
