@@ -23,15 +23,15 @@
 #include <vector>
 
 #include "core/config_node.hpp"
-#include "learn/policy_gradient.hpp"
+#include "core/policy_file.hpp"
 #include "eval/evaluator.hpp"
+#include "learn/policy_gradient.hpp"
 #include "robot/contact_filter.hpp"
 #include "robot/frame_recording.hpp"
-#include "robot/model.hpp"
-#include "tasks/gait_traversal.hpp"
-#include "core/policy_file.hpp"
 #include "robot/gait_file.hpp"
+#include "robot/model.hpp"
 #include "tasks/ball_acquisition.hpp"
+#include "tasks/gait_traversal.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace laylearn {
@@ -101,21 +101,23 @@ const Policy& learned_gait() {
 
 struct Recorded {
   std::vector<RecordedFrame> frames;
-  int substeps = 0;
+  int substeps = 0;     // physics steps a frame
+  double timestep = 0;  // s, a physics step
 };
 
 // One evaluation of `trials` trials, every control frame's state recorded, with the physics
-// steps a frame takes on the scene the replay steps (the tasks here run on that scene).
+// steps a frame takes and their length on the scene the replay steps (the tasks here run on it).
 Recorded record(const Task& task, const Policy& p, int trials, Seed seed) {
   auto worker = task.make_worker();
   FrameRecording recording;
   worker->evaluate(p, trials, seed, nullptr);
-  return {recording.frames(), RobotModel::load(default_scene_path())->frame_substeps()};
+  const auto scene = RobotModel::load(default_scene_path());
+  return {recording.frames(), scene->frame_substeps(), scene->model()->opt.timestep};
 }
 
 const Recorded& acquisition_recording() {
-  static const Recorded r = record(acquisition_on_learned_gait(), acquisition_space().initial(),
-                                   3, Seed(20261218));
+  static const Recorded r =
+      record(acquisition_on_learned_gait(), acquisition_space().initial(), 3, Seed(20261218));
   return r;
 }
 const Recorded& traversal_recording() {
@@ -123,12 +125,12 @@ const Recorded& traversal_recording() {
   return r;
 }
 
-void steps_counters(benchmark::State& state, const Recorded& r, double timestep) {
+void steps_counters(benchmark::State& state, const Recorded& r) {
   const double steps = static_cast<double>(r.frames.size()) * r.substeps;
   state.SetItemsProcessed(static_cast<int64_t>(steps * static_cast<double>(state.iterations())));
   state.counters["physics_steps"] = steps;
   state.counters["real_time_factor"] = benchmark::Counter(
-      steps * timestep * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+      steps * r.timestep * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // Where a bare step's time goes, from one untimed pass over the recorded frames: MuJoCo's own
@@ -210,7 +212,7 @@ void replay(benchmark::State& state, const Recorded& r, int jacobian = -1) {
     }
   }
   state.counters["frames_not_reproduced"] = static_cast<double>(mismatches);
-  steps_counters(state, r, m->opt.timestep);
+  steps_counters(state, r);
   step_breakdown(state, m, d, r);
 }
 
@@ -232,7 +234,7 @@ void BM_AcquisitionTrialsThroughTask(benchmark::State& state) {
     benchmark::DoNotOptimize(
         worker->evaluate(acquisition_space().initial(), 3, Seed(20261218), nullptr));
   }
-  steps_counters(state, r, 0.002);
+  steps_counters(state, r);
 }
 BENCHMARK(BM_AcquisitionTrialsThroughTask)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -250,7 +252,7 @@ void BM_TraversalsThroughTask(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(worker->evaluate(learned_gait(), 2, Seed(20261218), nullptr));
   }
-  steps_counters(state, r, 0.002);
+  steps_counters(state, r);
 }
 BENCHMARK(BM_TraversalsThroughTask)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -346,13 +348,13 @@ BENCHMARK(BM_GaitIteration)
     ->UseRealTime()
     ->Iterations(1);
 
-// Acquisition layer: the base and 7 perturbations of 12 trials each (Table II, Fig. 4), continuous trials on the
-// learned gait as in configs/paper.yaml.
+// Acquisition layer: the base and 7 perturbations of 12 trials each (Table II, Fig. 4), continuous
+// trials on the learned gait as in configs/paper.yaml.
 const Task& paper_acquisition() {
-  static const auto t = make_task(
-      ConfigNode::parse("{name: ball_acquisition, gait: gait-learned.yaml, mode: continuous}",
-                        "bench"),
-      acquisition_space(), configs_dir());
+  static const auto t =
+      make_task(ConfigNode::parse(
+                    "{name: ball_acquisition, gait: gait-learned.yaml, mode: continuous}", "bench"),
+                acquisition_space(), configs_dir());
   return *t;
 }
 void BM_AcquisitionIteration(benchmark::State& state) {
