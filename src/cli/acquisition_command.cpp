@@ -23,6 +23,7 @@
 #include "core/format.hpp"
 #include "core/policy_file.hpp"
 #include "core/stats.hpp"
+#include "core/task.hpp"
 #include "eval/measurement.hpp"
 #include "robot/gait_file.hpp"
 #include "robot/perception_config.hpp"
@@ -118,7 +119,7 @@ void evaluate(const EvaluateOptions& o) {
   long trials_done = 0, captures_so_far = 0;
   const JobTrialCallback progress = [&](std::size_t job, int, const TrialOutcome& t) {
     ++trials_done;
-    captures_so_far += t.value > 0.5;
+    captures_so_far += trial_succeeded(t);
     if (++finished_trials[job] == jobs[job].trials) {
       ++evaluations_done;
       std::cerr << "evaluation " << evaluations_done << "/" << jobs.size() << ": " << trials_done

@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
+#include "core/task.hpp"
 
 namespace laylearn::cli {
 
@@ -27,7 +28,7 @@ std::string trial_lines(const std::vector<EvalResult>& results, TrialValue value
       line["evaluation"] = e;
       line["trial"] = k;
       if (value == TrialValue::success) {
-        line["success"] = t.value > 0.5;
+        line["success"] = trial_succeeded(t);
       } else {
         line["value"] = t.value;
       }

@@ -15,7 +15,7 @@ namespace laylearn::cli {
 void check_trials_out(const std::optional<std::string>& path);
 
 // How a trial's outcome is written: its value ("value": a number) or, for binary rewards,
-// whether it succeeded ("success": value > 0.5).
+// whether it succeeded ("success": trial_succeeded in core/task.hpp).
 enum class TrialValue { number, success };
 
 std::string trial_lines(const std::vector<EvalResult>& results, TrialValue value);

@@ -31,6 +31,11 @@ struct TrialOutcome {
   bool operator==(const TrialOutcome&) const = default;
 };
 
+// Whether a trial of a task whose trials succeed or fail (value 1 or 0: ball_acquisition, the
+// binary benchmark tasks) succeeded. The one place that reads a value as a success: summaries,
+// progress lines and trial logs all ask here.
+inline bool trial_succeeded(const TrialOutcome& t) { return t.value > 0.5; }
+
 // Called as each trial finishes (trial index within the evaluation, its outcome).
 using TrialCallback = std::function<void(int trial, const TrialOutcome&)>;
 

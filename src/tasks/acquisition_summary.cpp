@@ -1,6 +1,7 @@
 #include "tasks/acquisition_summary.hpp"
 
 #include "core/stats.hpp"
+#include "core/task.hpp"
 
 namespace laylearn {
 
@@ -18,7 +19,7 @@ bool under_chin(const TrialOutcome& t) {
 }  // namespace
 
 void AcquisitionSummary::add(const TrialOutcome& t) {
-  const bool ok = t.value > 0.5;
+  const bool ok = trial_succeeded(t);
   ++trials;
   successes += ok;
   if (t.detail.value("near_wall", false)) {

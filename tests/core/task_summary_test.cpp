@@ -56,5 +56,11 @@ TEST(TaskSummary, SuccessesGetWilsonAndOneTrialNoInterval) {
   EXPECT_TRUE(BestOf().summarise(trials({1}))["ci95"].is_null());
 }
 
+// The one rule that reads a binary task's trial as a success (summaries, progress, trial logs).
+TEST(TaskSummary, ATrialSucceedsWhenItsValueIsOne) {
+  EXPECT_TRUE(trial_succeeded(trials({1})[0]));
+  EXPECT_FALSE(trial_succeeded(trials({0})[0]));
+}
+
 }  // namespace
 }  // namespace laylearn
