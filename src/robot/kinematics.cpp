@@ -53,6 +53,10 @@ Vec3mm below_j2(const LegGeometry& g, double knee_deg) {
 }
 
 double wrap_deg(double d) {
+  // remainder() is exact and returns d itself on (-180, 180]: the IK's angles are nearly always
+  // there already, and the walk engine's bisection asks for about half a million of them in an
+  // acquisition trial.
+  if (d > -180.0 && d <= 180.0) return d;
   d = std::remainder(d, 360.0);
   return d <= -180.0 ? d + 360.0 : d;
 }
@@ -95,7 +99,9 @@ Vec3mm leg_fk(Leg leg, const LegAngles& a) {
 namespace {
 
 // leg_ik, or with `first_ok` the first solution within the limits found (status ok, angles not
-// the preferred ones): leg_reachable.
+// the preferred ones): leg_reachable. With `first_ok` a knee or elevator angle outside its limits
+// ends its branch before the joints after it are solved, so only ok() is meaningful then: a
+// refusal's status may say out_of_lateral_reach where leg_ik would say joint_limits.
 IkResult solve_leg(Leg leg, const Vec3mm& foot_mm, bool with_message, bool first_ok) {
   const LegGeometry& g = leg_geometry(leg);
   // The message is written only for a target that is refused: the walk engine's bisection asks
@@ -138,9 +144,11 @@ IkResult solve_leg(Leg leg, const Vec3mm& foot_mm, bool with_message, bool first
   std::array<Candidate, 4> ok{};  // at most two knee and two elevator solutions
   std::size_t n_ok = 0;
   bool lateral_failed = true;
+  const double target_angle = std::atan2(qx, qz);  // in the x-z plane, the same for every solution
   for (double sign_k : {1.0, -1.0}) {
     const double phi = delta - g.fore_sign * sign_k * spread;
     const double knee = wrap_deg(-g.fore_sign * phi / kRad);
+    if (first_ok && !within_limits(leg_joint(leg, 2), knee, 1e-7)) continue;
     const Vec3mm cvec = below_j2(g, knee);
     // Elevator: q_y = c_y cos psi - c_z sin psi = rho cos(psi + gamma).
     const double rho = std::hypot(cvec.y, cvec.z), gamma = std::atan2(cvec.z, cvec.y);
@@ -150,10 +158,11 @@ IkResult solve_leg(Leg leg, const Vec3mm& foot_mm, bool with_message, bool first
     for (double sign_e : {1.0, -1.0}) {
       const double psi = -gamma + sign_e * lat;
       const double elev = wrap_deg(g.side_sign * psi / kRad);
+      if (first_ok && !within_limits(leg_joint(leg, 1), elev, 1e-7)) continue;
       double ux = cvec.x, uy = cvec.y, uz = cvec.z;
       rot_x(psi, uy, uz);
       // Rotator: the angle in the x-z plane between u and q, phi1 = -fore_sign * rotator.
-      const double phi1 = std::atan2(qx, qz) - std::atan2(ux, uz);
+      const double phi1 = target_angle - std::atan2(ux, uz);
       const double rot = wrap_deg(-g.fore_sign * phi1 / kRad);
       const LegAngles a{rot, elev, knee};
       if (within_limits(leg_joint(leg, 0), rot, 1e-7) &&
