@@ -1,9 +1,9 @@
 #include "robot/kinematics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
-#include <array>
 
 #include "core/format.hpp"
 
@@ -82,7 +82,8 @@ KneeReach knee_reach(const LegGeometry& g) {
           f.x * f.x + f.z * f.z};
 }
 const std::array<KneeReach, kNumLegs> kKneeReach{knee_reach(kGeometry[0]), knee_reach(kGeometry[1]),
-                                                 knee_reach(kGeometry[2]), knee_reach(kGeometry[3])};
+                                                 knee_reach(kGeometry[2]),
+                                                 knee_reach(kGeometry[3])};
 
 }  // namespace
 
@@ -174,9 +175,8 @@ IkResult solve_leg(Leg leg, const Vec3mm& foot_mm, bool with_message, bool first
     }
   }
   if (lateral_failed) {
-    return refuse(IkStatus::out_of_lateral_reach, [] {
-      return std::string("lies too far to the side for this knee angle");
-    });
+    return refuse(IkStatus::out_of_lateral_reach,
+                  [] { return std::string("lies too far to the side for this knee angle"); });
   }
   if (n_ok == 0) {
     return refuse(IkStatus::joint_limits,
