@@ -156,12 +156,15 @@ void step_breakdown(benchmark::State& state, const mjModel* m, mjData* d, const 
   mjcb_time = wall_us;
   for (auto& t : d->timer) t = {0, 0};
   double contacts = 0, rows = 0, iterations = 0, steps = 0;
+  int most_contacts = 0, most_rows = 0;  // against the scene's <size nconmax njmax>
   for (const RecordedFrame& f : r.frames) {
     restore_frame(m, d, f);
     for (int k = 0; k < r.substeps; ++k) {
       mj_step(m, d);
       contacts += d->ncon;
       rows += d->nefc;
+      most_contacts = std::max(most_contacts, d->ncon);
+      most_rows = std::max(most_rows, d->nefc);
       iterations += d->solver_iter;
       steps += 1;
     }
@@ -178,6 +181,8 @@ void step_breakdown(benchmark::State& state, const mjModel* m, mjData* d, const 
   state.counters["share_velocity"] = share(mjTIMER_VELOCITY);
   state.counters["contacts_per_step"] = contacts / steps;
   state.counters["constraint_rows_per_step"] = rows / steps;
+  state.counters["most_contacts_in_a_step"] = most_contacts;
+  state.counters["most_constraint_rows_in_a_step"] = most_rows;
   state.counters["solver_iterations_per_step"] = iterations / steps;
   state.counters["pairs_filtered_per_step"] = static_cast<double>(g_pairs) / steps;
   state.counters["narrowphase_per_step"] = static_cast<double>(g_passed) / steps;
@@ -256,8 +261,9 @@ void BM_TraversalsThroughTask(benchmark::State& state) {
 }
 BENCHMARK(BM_TraversalsThroughTask)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// What a worker costs to make (the scene loaded and compiled, the robot, ball and behaviour
-// built): once per robot and evaluation batch in RobotPool, once per robot in ThreadEvaluator.
+// What a worker costs to make (its mjData, whose buffers the scene's <size> sizes, allocated and
+// cleared; the robot, ball and behaviour built; the scene itself is loaded once, by the task):
+// once per robot and evaluation batch in RobotPool, once per robot in ThreadEvaluator.
 void BM_MakeWorker(benchmark::State& state, const Task& (*task)()) {
   for (auto _ : state) benchmark::DoNotOptimize(task().make_worker());
 }
