@@ -10,10 +10,10 @@
        ("The sparse Jacobian").
      - angles in degrees, as the facts and configs are written.
      - size: room for 100 contacts and 500 constraint rows a step (MuJoCo 2.2.2's defaults, kept
-       by the flat scene). A trial uses 2-3 contacts and 22-30 rows a step on average, at most 9
-       and 51 in the benchmark's trials; larger sizes only make the buffer that every worker
-       allocates and every reset clears larger (2000 rows: 50 MB, 0.1 s a worker), with the same
-       results (docs/performance.md, "The constraint buffer"). -->
+       by the flat scene). A trial uses 1.8-3.1 contacts and 22-30 rows a step on average, at
+       most 9 and 51 in the benchmark's trials; larger sizes only make the buffer that every
+       worker allocates and every reset clears larger (2000 rows: 50 MB, 0.1 s a worker), with
+       the same results (docs/performance.md, "The constraint buffer"). -->
 <mujoco model="ers7_field">
   <compiler angle="degree" autolimits="true" meshdir="." texturedir="."/>
   <option timestep="0.002" cone="elliptic" integrator="Euler" gravity="0 0 -9.81" jacobian="sparse"/>

@@ -149,7 +149,8 @@ IkResult solve_leg(Leg leg, const Vec3mm& foot_mm, bool with_message, bool first
   for (double sign_k : {1.0, -1.0}) {
     const double phi = delta - g.fore_sign * sign_k * spread;
     const double knee = wrap_deg(-g.fore_sign * phi / kRad);
-    if (first_ok && !within_limits(leg_joint(leg, 2), knee, 1e-7)) continue;
+    const bool knee_ok = within_limits(leg_joint(leg, 2), knee, 1e-7);
+    if (first_ok && !knee_ok) continue;
     const Vec3mm cvec = below_j2(g, knee);
     // Elevator: q_y = c_y cos psi - c_z sin psi = rho cos(psi + gamma).
     const double rho = std::hypot(cvec.y, cvec.z), gamma = std::atan2(cvec.z, cvec.y);
@@ -159,16 +160,15 @@ IkResult solve_leg(Leg leg, const Vec3mm& foot_mm, bool with_message, bool first
     for (double sign_e : {1.0, -1.0}) {
       const double psi = -gamma + sign_e * lat;
       const double elev = wrap_deg(g.side_sign * psi / kRad);
-      if (first_ok && !within_limits(leg_joint(leg, 1), elev, 1e-7)) continue;
+      const bool elev_ok = within_limits(leg_joint(leg, 1), elev, 1e-7);
+      if (first_ok && !elev_ok) continue;
       double ux = cvec.x, uy = cvec.y, uz = cvec.z;
       rot_x(psi, uy, uz);
       // Rotator: the angle in the x-z plane between u and q, phi1 = -fore_sign * rotator.
       const double phi1 = target_angle - std::atan2(ux, uz);
       const double rot = wrap_deg(-g.fore_sign * phi1 / kRad);
       const LegAngles a{rot, elev, knee};
-      if (within_limits(leg_joint(leg, 0), rot, 1e-7) &&
-          within_limits(leg_joint(leg, 1), elev, 1e-7) &&
-          within_limits(leg_joint(leg, 2), knee, 1e-7)) {
+      if (knee_ok && elev_ok && within_limits(leg_joint(leg, 0), rot, 1e-7)) {
         if (first_ok) return {IkStatus::ok, a, ""};
         ok[n_ok++] = {a, (sign_k > 0 ? 0.0 : 1000.0) + std::abs(elev)};
       }

@@ -98,8 +98,8 @@ TEST(RobotPool, GivesTheResultsOfTheThreadEvaluatorWhateverTheRobots) {
   }
 }
 
-// A worker is made at a batch's first job on a robot and runs that batch's next jobs there (a
-// model load per robot and batch, not per job), and is destroyed on the robot that made it.
+// A worker is made at a batch's first job on a robot and runs that batch's next jobs there (its
+// MuJoCo data made per robot and batch, not per job), and is destroyed on the robot that made it.
 TEST(RobotPool, MakesAWorkerPerRobotAndBatchAndDestroysItWhereItWasMade) {
   CountingTask task;
   {
