@@ -155,8 +155,11 @@ void evaluate(const EvaluateOptions& o) {
               << near_ok << "/" << near << ", open field " << summary.successes - near_ok << "/"
               << summary.trials - near << "; " << summary.timeouts << " time-outs, "
               << summary.falls << " falls, " << summary.ball_under_robot
-              << " with the ball under the robot; " << fmt_fixed(summary.robot_seconds, 1)
-              << " s of robot time" << std::endl;
+              << " with the ball under the robot; "
+              << (summary.unstable > 0
+                      ? std::to_string(summary.unstable) + " ended by a MuJoCo warning; "
+                      : std::string())
+              << fmt_fixed(summary.robot_seconds, 1) << " s of robot time" << std::endl;
   }
 }
 

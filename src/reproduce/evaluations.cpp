@@ -63,6 +63,7 @@ ojson result_line(const PlannedEvaluation& e, const std::vector<TrialOutcome>& t
     line["falls"] = sum.falls;
     line["ball_under_robot"] = sum.ball_under_robot;
     line["captures_under_chin"] = sum.captures_under_chin;
+    if (sum.unstable > 0) line["unstable"] = sum.unstable;  // as AcquisitionSummary::to_json
   }
   line["robot_seconds"] = robot_seconds;
   return line;

@@ -30,6 +30,7 @@ void AcquisitionSummary::add(const TrialOutcome& t) {
   timeouts += t.detail.value("timed_out", false);
   falls += t.detail.value("fell", false);
   ball_under_robot += t.detail.value("ball_under_robot", false);
+  unstable += t.detail.value("unstable", false);
   if (ok) captures_under_chin += under_chin(t);
   robot_seconds += t.robot_seconds;
 }
@@ -59,6 +60,7 @@ nlohmann::ordered_json AcquisitionSummary::to_json() const {
   j["falls"] = falls;
   j["ball_under_robot"] = ball_under_robot;
   j["captures_under_chin"] = captures_under_chin;
+  if (unstable > 0) j["unstable"] = unstable;
   j["robot_seconds"] = robot_seconds;
   return j;
 }

@@ -27,6 +27,7 @@ struct AcquisitionSummary {
   long near_wall_trials = 0, near_wall_successes = 0;
   long attempts = 0, timeouts = 0, falls = 0, ball_under_robot = 0;
   long captures_under_chin = 0;
+  long unstable = 0;  // trials ended by a MuJoCo warning (AcquisitionWorker)
   double robot_seconds = 0;
 
   void add(const TrialOutcome& t);
@@ -35,7 +36,8 @@ struct AcquisitionSummary {
   double success_rate() const;
   // {"trials", "successes", "success_rate", "ci95", "near_wall": {"trials", "successes"},
   //  "open_field": {...}, "attempts", "timeouts", "falls", "ball_under_robot",
-  //  "captures_under_chin", "robot_seconds"}
+  //  "captures_under_chin", "robot_seconds"}, and "unstable" (after captures_under_chin) only
+  //  when a trial was ended by a MuJoCo warning, so that reports from before it read the same.
   nlohmann::ordered_json to_json() const;
 };
 

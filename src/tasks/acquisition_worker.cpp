@@ -96,7 +96,8 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
   Rng first_placement(seed.child(0).child("placement"));
   place_at_random(first_placement);
   // re-seeded per trial
-  Rng perception_stream(seed.child(0)), localisation_stream(seed.child(0)), imu_stream(seed.child(0));
+  Rng perception_stream(seed.child(0)), localisation_stream(seed.child(0)),
+      imu_stream(seed.child(0));
   AcquisitionBehaviour behaviour(robot_, s.gait, params, s.perception, s.behaviour,
                                  perception_stream, localisation_stream, imu_stream);
   double t = 0;  // robot time since the evaluation started
@@ -115,8 +116,10 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
     const double wall_mm = distance_to_nearest_wall_mm(ball0.x_mm, ball0.y_mm);
     const BallPolar start = behaviour.true_ball();
     const double t0 = t;
+    const TorsoPose pose0 = robot_.torso_pose();
+    const int warnings0 = robot_.warnings();
     double attempt_t = -1;
-    bool over = false, timed_out = false, fell = false;
+    bool over = false, timed_out = false, fell = false, unstable = false;
     BallUnderRobotDetector under;
     std::vector<const char*> pending;
     while (!over) {
@@ -139,7 +142,18 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
         timed_out = over = true;
         pending.push_back("failure");
       }
-      if (robot_.fallen()) {
+      if (robot_.warnings() != warnings0) {
+        // MuJoCo warned: a buffer was full (contacts or constraint rows dropped) or the state went
+        // bad and MuJoCo reset it. What the physics did from here is not the robot's doing, so the
+        // trial is lost unless the sensor had already reported a capture, and robot and ball are
+        // put back where the trial began (the reset also clears the warning).
+        robot_.reset(pose0.x_mm, pose0.y_mm, pose0.heading_deg, stance_, ball0.x_mm, ball0.y_mm);
+        behaviour.restart_senses();
+        unstable = true;
+        pending.push_back("unstable");
+        if (!over) pending.push_back("failure");
+        over = true;
+      } else if (robot_.fallen()) {
         // Stood up where it lies (a human would), the ball left where it is; the trial is lost
         // unless the sensor had already reported a capture.
         const TorsoPose p = robot_.torso_pose();
@@ -171,6 +185,9 @@ std::vector<TrialOutcome> AcquisitionWorker::evaluate(const Policy& policy, int 
     o.detail["timed_out"] = timed_out;
     o.detail["fell"] = fell;
     o.detail["ball_under_robot"] = under.detected();
+    // Only when it happened (never on the committed scenes), so that every log written before the
+    // check existed reads the same.
+    if (unstable) o.detail["unstable"] = true;
     // A capture whose ball lay under the chin when the tilt was read (ground truth,
     // docs/acquisition.md "Captures under the chin"); false for every other trial.
     o.detail["captured_under_chin"] = under_chin;

@@ -2,7 +2,11 @@
 // pure function of (policy, trials, seed) on a fresh or a reused robot.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/config_node.hpp"
@@ -129,6 +133,7 @@ TEST(BallAcquisition, AnEvaluationIsTheSameOnAFreshAndOnAReusedRobot) {
     EXPECT_LE(t.robot_seconds, task().settings().time_limit_s + 20);
     EXPECT_TRUE(t.detail.contains("near_wall"));
     EXPECT_TRUE(t.detail.contains("ball_wall_mm"));
+    EXPECT_FALSE(t.detail.contains("unstable"));  // MuJoCo never warns on the real scene
     EXPECT_EQ(t.detail["near_wall"].get<bool>(), t.detail["ball_wall_mm"].get<double>() < 200);
     if (t.detail["attempted"].get<bool>()) {
       EXPECT_TRUE(t.detail.contains("time_to_attempt_s"));
@@ -165,6 +170,55 @@ TEST(BallAcquisition, TheUnderChinRewardCountsOnlyCapturesUnderTheChin) {
     EXPECT_EQ(truth[k].value, 0.0) << "trial " << k;
   }
   EXPECT_GT(sensor_captures, 0) << "the crawl's head-on-ball captures";
+}
+
+// A trial in which MuJoCo warns is ended as lost and flagged, and the robot is put back where the
+// trial began: here every step overflows a constraint buffer of 10 rows (a standing robot's four
+// paw contacts alone need 12), a copy of models/ with only that size changed.
+TEST(BallAcquisition, ATrialInWhichMuJoCoWarnsIsLostAndFlagged) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("laylearn_small_buffer_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::copy(fs::path(LAYLEARN_SOURCE_DIR) / "models", dir, fs::copy_options::recursive);
+  std::string scene;
+  {
+    std::ifstream in(dir / "scene.xml");
+    scene.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string size = "<size nconmax=\"100\" njmax=\"500\"/>";
+  const std::size_t at = scene.find(size);
+  ASSERT_NE(at, std::string::npos) << "models/scene.xml's <size> line";
+  scene.replace(at, size.size(), "<size nconmax=\"100\" njmax=\"10\"/>");
+  std::ofstream(dir / "scene.xml") << scene;
+
+  BallAcquisitionSettings s = read_ball_acquisition_settings(
+      task_node("{name: ball_acquisition, gait: gait-initial.yaml}"), kConfigs);
+  s.scene = (dir / "scene.xml").string();
+  const BallAcquisition small(acquisition_space(), s);
+  fs::remove_all(dir);
+  const Seed seed = Seed(7).child("evaluate").child(0);
+  const auto trials =
+      small.make_worker()->evaluate(acquisition_space().initial(), 3, seed, nullptr);
+  ASSERT_EQ(trials.size(), 3u);
+  for (const TrialOutcome& t : trials) {
+    EXPECT_EQ(t.value, 0.0);
+    EXPECT_TRUE(t.detail.value("unstable", false));
+    EXPECT_FALSE(t.detail["fell"].get<bool>());
+    EXPECT_FALSE(t.detail["timed_out"].get<bool>());
+    EXPECT_LT(t.robot_seconds, 0.05) << "ended at the first warning";
+  }
+  // Put back where it began: the second trial starts from the first one's world.
+  EXPECT_EQ(trials[1].detail["start_ball_distance_mm"], trials[0].detail["start_ball_distance_mm"]);
+  EXPECT_EQ(trials[1].detail["ball_wall_mm"], trials[0].detail["ball_wall_mm"]);
+  const auto summary = small.summarise(trials)["ball_acquisition"];
+  EXPECT_EQ(summary["unstable"], 3);
+  EXPECT_EQ(summary["successes"], 0);
+  // The same trials on the real scene carry no such key, nor does their summary.
+  EXPECT_FALSE(task()
+                   .summarise(task().make_worker()->evaluate(acquisition_space().initial(), 1, seed,
+                                                             nullptr))["ball_acquisition"]
+                   .contains("unstable"));
 }
 
 TEST(BallAcquisition, ASpaceWithoutTheFiveParametersIsRefused) {
