@@ -4,6 +4,7 @@ add_library(laylearn_robot
   kinematics.cpp
   model.cpp
   contact_filter.cpp
+  mujoco_warnings.cpp
   frame_recording.cpp
   mujoco_fk.cpp
   body_trace.cpp

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/format.hpp"
 #include "robot/contact_filter.hpp"
+#include "robot/mujoco_warnings.hpp"
 
 namespace laylearn {
 namespace {
@@ -36,6 +37,7 @@ std::string flat_scene_path() {
 std::shared_ptr<const RobotModel> RobotModel::load(const std::string& scene_path) {
   if (!std::filesystem::is_regular_file(scene_path))
     throw InputError(scene_path + ": expected an MJCF scene file, found no such file");
+  install_mujoco_warning_handler();
   char error[1024] = "";
   mjModel* m = mj_loadXML(scene_path.c_str(), nullptr, error, sizeof error);
   if (m == nullptr) throw InputError(scene_path + ": MuJoCo could not load the scene: " + error);

@@ -198,8 +198,20 @@ TEST(BallAcquisition, ATrialInWhichMuJoCoWarnsIsLostAndFlagged) {
   const BallAcquisition small(acquisition_space(), s);
   fs::remove_all(dir);
   const Seed seed = Seed(7).child("evaluate").child(0);
+  // MuJoCo's own warning goes to stderr as one laylearn line, not to stdout (where a --json
+  // result goes) nor to a MUJOCO_LOG.TXT in the working directory.
+  fs::remove("MUJOCO_LOG.TXT");
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
   const auto trials =
       small.make_worker()->evaluate(acquisition_space().initial(), 3, seed, nullptr);
+  const std::string out = testing::internal::GetCapturedStdout();
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(out, "");
+  EXPECT_NE(err.find("laylearn: MuJoCo warning: Pre-allocated constraint buffer is full"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists("MUJOCO_LOG.TXT"));
   ASSERT_EQ(trials.size(), 3u);
   for (const TrialOutcome& t : trials) {
     EXPECT_EQ(t.value, 0.0);
