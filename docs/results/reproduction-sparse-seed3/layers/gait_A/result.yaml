@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.526034298429874
+  front_locus_x: 1.7652645092282613
+  front_locus_y: 2.1094942408384045
+  rear_locus_height: 1.5321000218708294
+  rear_locus_x: 0.6669177249181337
+  rear_locus_y: -3.2428298970717306
+  locus_length: 7.364034506025962
+  skew_multiplier: 0.5012818328760249
+  front_body_height: 12.056171665873352
+  rear_body_height: 9.564627704994228
+  locus_time: 0.38902133155019697
+  ground_fraction: 0.39411077803584854
+task: "gait_traversal"
+layer: "gait_A"
+learner: "policy_gradient"
+score: 389.33720924131325
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11976.340000000117
+seed: 3

@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 2.4018841368244273
+  front_locus_x: 1.436383600204421
+  front_locus_y: 2.6723845267334125
+  rear_locus_height: 1.1498628320312028
+  rear_locus_x: -0.13676814055137718
+  rear_locus_y: -2.9334075853796255
+  locus_length: 7.440956184901703
+  skew_multiplier: 0.3523824798799941
+  front_body_height: 12.060366349327456
+  rear_body_height: 9.694024721942883
+  locus_time: 0.4259872978171066
+  ground_fraction: 0.41445979870335203
+task: "gait_traversal"
+layer: "gait_B"
+learner: "policy_gradient"
+score: 430.3016801414876
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 13421.532000001238
+seed: 3

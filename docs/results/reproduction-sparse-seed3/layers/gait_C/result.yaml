@@ -1,0 +1,23 @@
+policy:
+  front_locus_height: 3.104218685955118
+  front_locus_x: 1.3222807373102172
+  front_locus_y: 1.7925161459368288
+  rear_locus_height: 0.5
+  rear_locus_x: -0.4896411652092001
+  rear_locus_y: -1.9349219428364217
+  locus_length: 7.4727638281379125
+  skew_multiplier: 0.44829472529490755
+  front_body_height: 12.860659854518124
+  rear_body_height: 10.670417550921277
+  locus_time: 0.35308241728209966
+  ground_fraction: 0.49288178337261396
+task: "gait_traversal"
+layer: "gait_C"
+learner: "policy_gradient"
+score: 412.5940896638175
+score_unit: "mm/s"
+final_trials: 30
+iterations: 23
+trials: 1065
+robot_seconds: 11590.152000000058
+seed: 3

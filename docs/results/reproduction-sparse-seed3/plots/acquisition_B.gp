@@ -1,0 +1,26 @@
+set terminal svg size 720,440 noenhanced font 'sans,12' background rgb 'white'
+set output '/work/measure/repro-seed3/plots/acquisition_B.svg'
+set title 'layer acquisition_B: ball_acquisition learned by policy_gradient'
+set xlabel 'iteration'
+set ylabel 'success rate'
+set grid
+set key outside bottom center horizontal
+set offsets 0.5, 0.5, 0, 0
+set yrange [0:1]
+$s0 << EOD
+1 0.08333333333333333 0.014865094404917095 0.35387991114111694
+2 0 2.7755575615628914e-17 0.24249400665524085
+3 0.16666666666666666 0.04696514218385378 0.4480308622529734
+4 0 2.7755575615628914e-17 0.24249400665524085
+5 0.25 0.08894166839405476 0.5323053349335656
+6 0.08333333333333333 0.014865094404917095 0.35387991114111694
+7 0.08333333333333333 0.014865094404917095 0.35387991114111694
+8 0.08333333333333333 0.014865094404917095 0.35387991114111694
+9 0.08333333333333333 0.014865094404917095 0.35387991114111694
+10 0 2.7755575615628914e-17 0.24249400665524085
+EOD
+$s1 << EOD
+11 0.17 0.10893566114059931 0.25548004767601123
+EOD
+plot $s0 using 1:2:3:4 with yerrorlines pointtype 7 pointsize 0.8 linewidth 1.5 title 'score of each iteration''s base policy (Wilson 95% bars)', \
+     $s1 using 1:2:3:4 with yerrorbars pointtype 7 pointsize 0.8 linewidth 1.5 title 'learned policy, 100 fresh trials (95% bar)'
