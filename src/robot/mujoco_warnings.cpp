@@ -4,20 +4,18 @@
 
 #include <cstdio>
 #include <mutex>
+#include <string>
 
 namespace laylearn {
 namespace {
 
 void to_stderr(const char* msg) {
   // One fputs of the whole line, so that two robots' warnings do not interleave within a line.
-  std::fputs((mujoco_warning_line(msg) + "\n").c_str(), stderr);
+  const std::string line = std::string("laylearn: MuJoCo warning: ") + (msg ? msg : "") + "\n";
+  std::fputs(line.c_str(), stderr);
 }
 
 }  // namespace
-
-std::string mujoco_warning_line(const char* msg) {
-  return std::string("laylearn: MuJoCo warning: ") + (msg != nullptr ? msg : "");
-}
 
 void install_mujoco_warning_handler() {
   static std::once_flag once;

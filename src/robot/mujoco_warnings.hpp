@@ -5,15 +5,10 @@
 // does about a warning is the task's business (Robot::warnings, docs/acquisition.md).
 #pragma once
 
-#include <string>
-
 namespace laylearn {
 
 // Installs the handler once per process, unless the program embedding laylearn has set its own
 // (mju_user_warning not null): that one is left in place. RobotModel::load calls it.
 void install_mujoco_warning_handler();
-
-// The line the handler writes for MuJoCo's message `msg` (without the newline).
-std::string mujoco_warning_line(const char* msg);
 
 }  // namespace laylearn

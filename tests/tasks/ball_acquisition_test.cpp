@@ -173,8 +173,8 @@ TEST(BallAcquisition, TheUnderChinRewardCountsOnlyCapturesUnderTheChin) {
 }
 
 // A trial in which MuJoCo warns is ended as lost and flagged, and the robot is put back where the
-// trial began: here every step overflows a constraint buffer of 10 rows (a standing robot's four
-// paw contacts alone need 12), a copy of models/ with only that size changed.
+// trial began: here on a copy of models/ whose constraint buffer holds 42 rows (the real scene's
+// trials use up to 51), so that the robot walks for seconds before a step needs more.
 TEST(BallAcquisition, ATrialInWhichMuJoCoWarnsIsLostAndFlagged) {
   namespace fs = std::filesystem;
   const fs::path dir =
@@ -189,7 +189,7 @@ TEST(BallAcquisition, ATrialInWhichMuJoCoWarnsIsLostAndFlagged) {
   const std::string size = "<size nconmax=\"100\" njmax=\"500\"/>";
   const std::size_t at = scene.find(size);
   ASSERT_NE(at, std::string::npos) << "models/scene.xml's <size> line";
-  scene.replace(at, size.size(), "<size nconmax=\"100\" njmax=\"10\"/>");
+  scene.replace(at, size.size(), "<size nconmax=\"100\" njmax=\"42\"/>");
   std::ofstream(dir / "scene.xml") << scene;
 
   BallAcquisitionSettings s = read_ball_acquisition_settings(
@@ -218,11 +218,15 @@ TEST(BallAcquisition, ATrialInWhichMuJoCoWarnsIsLostAndFlagged) {
     EXPECT_TRUE(t.detail.value("unstable", false));
     EXPECT_FALSE(t.detail["fell"].get<bool>());
     EXPECT_FALSE(t.detail["timed_out"].get<bool>());
-    EXPECT_LT(t.robot_seconds, 0.05) << "ended at the first warning";
   }
-  // Put back where it began: the second trial starts from the first one's world.
-  EXPECT_EQ(trials[1].detail["start_ball_distance_mm"], trials[0].detail["start_ball_distance_mm"]);
-  EXPECT_EQ(trials[1].detail["ball_wall_mm"], trials[0].detail["ball_wall_mm"]);
+  // The first trial walked toward the ball for seconds before the warning, yet the next ones
+  // start from the same world: robot and ball were put back.
+  EXPECT_GT(trials[0].robot_seconds, 1.0);
+  for (std::size_t k = 1; k < trials.size(); ++k) {
+    EXPECT_EQ(trials[k].detail["start_ball_distance_mm"],
+              trials[0].detail["start_ball_distance_mm"]);
+    EXPECT_EQ(trials[k].detail["ball_wall_mm"], trials[0].detail["ball_wall_mm"]);
+  }
   const auto summary = small.summarise(trials)["ball_acquisition"];
   EXPECT_EQ(summary["unstable"], 3);
   EXPECT_EQ(summary["successes"], 0);
